@@ -1,0 +1,270 @@
+# VITA-E interaction spec: the single source of truth.
+#
+# The per-model machine and the role machine below are built at run time as
+# `transitions` machines (keys are transitions' own: trigger, source, dest,
+# conditions, unless, before, after). The reactions table couples the two
+# models (routing, preemption); the priorities order what happens in one tick;
+# the invariants are checked three ways: exhaustively (`vita-e verify`), by the
+# Hypothesis suite (tests/property) and by the runtime monitors (`vita-e trace check`).
+spec_version: "1.0"
+name: vita-e
+
+timing:
+  control_hz: 20            # one tick = one control period (50 ms)
+  chunk_size: 16            # actions per chunk from the action expert
+  # A user turn must produce its control decision within this many ticks of
+  # its inference being started; past it the core declares the model hung.
+  decision_deadline_ticks: 4
+  # The acting model must deliver each requested chunk within this many ticks.
+  # A new chunk replaces what is left of the previous one (receding horizon), so
+  # with 16-step chunks the robot never starves while this stays under 16.
+  chunk_deadline_ticks: 4
+  speech_words_per_second: 2.5
+  # Stop categories (IEC 60204-1) the core commands for each cause.
+  stop_category:
+    estop: 0                # e-stop input: hold at once
+    halt: 1                 # [HALT] decision: controlled stop, then hold
+    fault: 1                # model or robot fault: controlled stop
+    task_end: 2             # [END]: controlled stop, power kept
+
+control_language:
+  # Control tokens; the first one in an output decides. See docs/control-language.md
+  # for every malformed-output rule.
+  tokens:
+    - {token: "[RES]", decision: respond}
+    - {token: "[ACT]", decision: act}
+    - {token: "[INST]", decision: null}     # delimiter: speech before, instruction after
+    - {token: "[HALT]", decision: halt}
+    - {token: "[END]", decision: end}
+    - {token: "[IGN]", decision: ignore}    # input not addressed to the robot
+  instruction_delimiter: "[INST]"
+  max_speech_chars: 600
+  max_instruction_chars: 200
+
+# The per-model machine. It does not know whether it is model I or II.
+model_machine:
+  initial: idle
+  states:
+    - {name: idle, mode: hearing, doc: "listening, no work in flight"}
+    - {name: thinking, mode: hearing, doc: "controller inference on a user turn"}
+    - {name: speaking, mode: hearing, doc: "its voice-only reply (or HALT/END report) is the one the robot says"}
+    - {name: acting, mode: action, doc: "owns the action loop: chunks stream to the robot"}
+    - {name: retracting, mode: action, doc: "robot retracts along the action stack; its task starts when retraction is done"}
+  transitions:
+    - {trigger: hear, source: [idle, speaking], dest: thinking, after: start_turn}
+    - {trigger: hear, source: thinking, dest: thinking, before: cancel_turn, after: start_turn}
+    - {trigger: supersede, source: thinking, dest: idle, before: cancel_turn}
+    - {trigger: respond, source: thinking, dest: speaking, after: queue_speech}
+    - {trigger: ignore, source: thinking, dest: speaking, conditions: owns_speech, after: finish_turn}
+    - {trigger: ignore, source: thinking, dest: idle, unless: owns_speech, after: finish_turn}
+    - {trigger: act, source: thinking, dest: acting, after: [queue_speech, start_action]}
+    - {trigger: switch, source: thinking, dest: retracting, after: [hold_task, queue_speech]}
+    - {trigger: retracted, source: retracting, dest: acting, after: start_action}
+    - {trigger: halt, source: thinking, dest: speaking, after: queue_speech}
+    - {trigger: end_task, source: acting, dest: speaking, before: stop_action, after: queue_speech}
+    - {trigger: release, source: speaking, dest: idle}
+    # Preemption ends a model's output (speech, action) but never a turn that is
+    # still thinking: older turns are superseded explicitly (inputs.supersede_older).
+    - {trigger: preempt, source: [idle, speaking], dest: idle}
+    - {trigger: preempt, source: [acting, retracting], dest: idle, before: stop_action}
+    - {trigger: preempt, source: thinking, dest: thinking}
+    - {trigger: abort, source: thinking, dest: idle, before: cancel_turn}
+    - {trigger: abort, source: [idle, speaking], dest: idle}
+    - {trigger: abort, source: [acting, retracting], dest: idle, before: stop_action}
+    - {trigger: fail, source: thinking, dest: idle, before: fail_turn}
+    - {trigger: fail, source: [idle, speaking], dest: idle}
+    - {trigger: fail, source: [acting, retracting], dest: idle, before: stop_action}
+
+# The role machine, one per model; the reactions keep exactly one Active.
+role_machine:
+  initial_active: I
+  states:
+    - {name: active, doc: "drives the robot and owns the conversation"}
+    - {name: standby, doc: "observes; takes new input while the active model is busy"}
+  transitions:
+    - {trigger: promote, source: standby, dest: active}
+    - {trigger: demote, source: active, dest: standby}
+
+# Priority classes for what happens in one tick (highest first). Items that
+# arrive between two ticks are applied at the tick in this order, then by arrival.
+priorities:
+  - estop
+  - emergency_stop
+  - fault
+  - action_switching
+  - voice_interruption
+  - task_completion
+  - concurrency
+  - reply
+  - ignore
+  - progress
+  - routing
+  - bookkeeping
+
+# Reactions: the joint-state table. For each event the first reaction whose
+# match holds is applied; an event no reaction matches is dropped and recorded.
+# `self` is the model the event comes from (for an utterance: the Active model),
+# `other` is the other model. Effects are `self.<trigger>`, `other.<trigger>`
+# (model and role machine triggers) or global effects of the core.
+reactions:
+  # ---- input routing --------------------------------------------------------
+  - {id: route_to_active, event: utterance, pattern: routing,
+     self_in: [idle], other_in: [idle, speaking],
+     do: [self.hear]}
+  - {id: route_to_standby, event: utterance, pattern: routing,
+     do: [other.hear]}
+
+  # ---- e-stop input (no model involved) --------------------------------------
+  - {id: estop_press, event: estop, pattern: estop,
+     do: [robot.stop_estop, latch.set_estop, speech.cut, self.abort, other.abort]}
+  - {id: estop_release, event: estop_reset, pattern: bookkeeping,
+     conditions: [estop_latched], do: [latch.clear_estop, latch.set_halt]}
+
+  # ---- [HALT] ---------------------------------------------------------------
+  - {id: halt_by_active, event: decision.halt, pattern: emergency_stop, self_role: active,
+     conditions: [turn_current],
+     do: [robot.stop_halt, latch.set_halt, inputs.supersede_older, speech.cut,
+          other.preempt, self.halt, record.halted]}
+  - {id: halt_by_standby, event: decision.halt, pattern: emergency_stop, self_role: standby,
+     conditions: [turn_current],
+     do: [robot.stop_halt, latch.set_halt, inputs.supersede_older, speech.cut,
+          other.preempt, other.demote, self.promote, self.halt, record.halted]}
+
+  # ---- [ACT] ------------------------------------------------------------------
+  - {id: act_refused_estop_active, event: decision.act, pattern: reply, self_role: active,
+     conditions: [turn_current, estop_latched],
+     do: [inputs.supersede_older, speech.cut, self.respond, record.refused]}
+  - {id: act_refused_estop_standby, event: decision.act, pattern: voice_interruption, self_role: standby,
+     conditions: [turn_current, estop_latched],
+     do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
+          self.respond, record.refused]}
+  - {id: act_by_active, event: decision.act, pattern: reply, self_role: active,
+     conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, latch.clear_halt, record.acted, self.act]}
+  - {id: act_switch_from_acting, event: decision.act, pattern: action_switching, self_role: standby,
+     other_in: [acting], conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, record.acted, other.preempt, robot.retract,
+          other.demote, self.promote, self.switch]}
+  - {id: act_switch_during_retraction, event: decision.act, pattern: action_switching, self_role: standby,
+     other_in: [retracting], conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, record.acted, other.preempt,
+          other.demote, self.promote, self.switch]}
+  - {id: act_interrupting_voice, event: decision.act, pattern: voice_interruption, self_role: standby,
+     conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
+          latch.clear_halt, record.acted, self.act]}
+
+  # ---- [RES] and [END] on a user turn (voice only) ----------------------------
+  - {id: reply_by_active, event: [decision.respond, decision.end], pattern: reply, self_role: active,
+     conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, self.respond, record.answered]}
+  - {id: reply_during_action, event: [decision.respond, decision.end], pattern: concurrency,
+     self_role: standby, other_in: [acting, retracting], conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, self.respond, record.answered]}
+  - {id: reply_interrupting_voice, event: [decision.respond, decision.end], pattern: voice_interruption,
+     self_role: standby, conditions: [turn_current],
+     do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
+          self.respond, record.answered]}
+
+  # ---- ignore (not addressed to the robot) and malformed output ---------------
+  - {id: ignore_input, event: [decision.ignore, decision.malformed], pattern: ignore,
+     conditions: [turn_current], do: [self.ignore, record.ignored]}
+
+  # ---- action loop ------------------------------------------------------------
+  - {id: task_completed, event: task_complete, pattern: task_completion, self_role: active,
+     self_in: [acting], conditions: [epoch_current],
+     do: [robot.stop_task_end, speech.cut, self.end_task]}
+  - {id: execute_chunk, event: chunk_ready, pattern: progress, self_role: active,
+     self_in: [acting], conditions: [epoch_current], unless: [halt_latched, estop_latched],
+     do: [robot.execute_chunk]}
+  - {id: chunk_done, event: chunk_executed, pattern: bookkeeping, conditions: [chunk_current],
+     do: [robot.chunk_done]}
+  - {id: retraction_finished, event: retraction_done, pattern: progress, self_role: active,
+     self_in: [retracting], conditions: [retraction_current],
+     do: [robot.retraction_finished, self.retracted]}
+  - {id: retraction_finished_idle, event: retraction_done, pattern: bookkeeping,
+     conditions: [retraction_current], do: [robot.retraction_finished]}
+
+  # ---- speech channel -----------------------------------------------------------
+  - {id: speech_ended_speaking, event: speech_finished, pattern: bookkeeping, self_in: [speaking],
+     conditions: [stream_current], do: [speech.finished, self.release]}
+  - {id: speech_ended, event: speech_finished, pattern: bookkeeping,
+     conditions: [stream_current], do: [speech.finished]}
+
+  # ---- faults (a model raised or hung past its deadline; the robot faulted) ----
+  - {id: fault_active_moving, event: [fault, deadline], pattern: fault, self_role: active,
+     self_in: [acting, retracting],
+     do: [robot.stop_fault, speech.cut, self.fail, self.demote, other.promote, record.fault]}
+  - {id: fault_active, event: [fault, deadline], pattern: fault, self_role: active,
+     do: [self.fail, self.demote, other.promote, record.fault]}
+  - {id: fault_standby, event: [fault, deadline], pattern: fault, self_role: standby,
+     do: [self.fail, record.fault]}
+  - {id: robot_fault, event: robot_fault, pattern: fault,
+     do: [robot.stop_fault, latch.set_halt, speech.cut, self.abort, other.abort, record.fault]}
+
+invariants:
+  - id: one_active
+    statement: Exactly one model is Active at all times.
+    kind: always
+    holds: exactly_one_active
+  - id: one_driver
+    statement: At most one model drives the robot, and only the Active one in Action mode.
+    kind: always
+    holds: only_active_acting_drives
+  - id: halt_stops_motion
+    statement: After a live turn decides [HALT], the robot is commanded to stop within 1 tick.
+    kind: bounded_response
+    trigger: halt_decided
+    response: robot_stop_commanded
+    within_ticks: 1
+  - id: halt_latched
+    statement: After [HALT] no motion is commanded again until a new [ACT] is acted on.
+    kind: always
+    holds: not (halt_latch and motion_commanded)
+  - id: estop_within_one_tick
+    statement: An e-stop input stops motion (category 0) and cancels every inference within 1 tick.
+    kind: bounded_response
+    trigger: estop_pressed
+    response: estop_stop_commanded
+    within_ticks: 1
+  - id: estop_latched
+    statement: After an e-stop no motion is commanded until a reset and a new [ACT]; the reset restarts nothing.
+    kind: always
+    holds: not (estop_latch and motion_commanded)
+  - id: one_voice
+    statement: At most one speech stream plays at a time.
+    kind: always
+    holds: at_most_one_stream
+  - id: cut_stays_cut
+    statement: A cut or finished speech stream never plays again, and a dead turn never speaks.
+    kind: always
+    holds: not dead_speech
+  - id: no_stale_output
+    statement: Output (chunks, speech) of a preempted or cancelled turn is never executed.
+    kind: always
+    holds: not (stale_chunk_executed or dead_speech)
+  - id: retract_before_new_task
+    statement: After a switch, no chunk executes until retraction has ended or was aborted by a stop.
+    kind: always
+    holds: not (retraction_open and chunk_executed_cmd)
+  - id: question_keeps_action
+    statement: A reply or an ignore while the robot is acting never stops, retracts or cancels the action.
+    kind: always
+    holds: not (reply_recorded and action_disturbed)
+  - id: input_decided
+    statement: Every user utterance gets a recorded decision (acted, answered, halted, ignored, refused, superseded, failed) within 5 ticks.
+    kind: bounded_response
+    trigger: utterance_heard
+    response: utterance_decided
+    within_ticks: 5
+  - id: voice_cut_on_interruption
+    statement: When the Standby's real decision interrupts, the playing speech is cut within 1 tick.
+    kind: bounded_response
+    trigger: interrupting_decision
+    response: speech_quiet
+    within_ticks: 1
+  - id: returns_to_hearing
+    statement: No deadlock - from every reachable state the system can return to Hearing with the robot still.
+    kind: leads_to
+    source: any
+    target: hearing_and_still

@@ -1,0 +1,5 @@
+import sys
+
+from vita_e.cli import main
+
+sys.exit(main())

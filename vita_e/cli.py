@@ -1,0 +1,58 @@
+"""The ``vita-e`` command line. Each area registers its own sub-commands.
+
+Sub-command modules expose ``register(subparsers)``; each parser sets
+``func=callable(args) -> int``. :class:`vita_e.errors.InputError` becomes a
+one-line message on stderr and exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from vita_e.errors import InputError
+
+# Modules that contribute sub-commands, imported lazily so `vita-e verify`
+# never pays for mujoco or torch.
+_COMMAND_MODULES: tuple[str, ...] = (
+    "vita_e.fsm.cli",
+    "vita_e.robot.cli",
+)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # usage errors: one line, exit 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="vita-e", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    import importlib
+
+    for name in _COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:  # an area not installed (e.g. robot extras)
+            if exc.name and name.startswith(exc.name):
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except InputError as exc:
+        print(f"vita-e: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,163 @@
+"""Atomic propositions the spec's invariants are written in.
+
+An invariant in the spec is a temporal kind (always / bounded response /
+leads-to), a bound, and a formula over these atoms. Atoms look at what can be
+observed of a run: the event, the commands (in order), the state view, and what
+the monitor has tracked from earlier steps. They never look inside the core.
+
+* *Positional* atoms (``ATOMS``) are evaluated at every command of a step,
+  with the monitor state as it was just before that command, and once at the
+  end of the step (``cmd is None``).
+* *Key* atoms (``TRIGGERS`` / ``RESPONSES``) open and close obligations of
+  bounded-response invariants.
+* *State* atoms (``STATE_ATOMS``) judge a view, for leads-to.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from vita_e.fsm import events as ev
+
+SPEAKING_OUTCOMES = frozenset({"answered", "halted", "acted", "refused"})
+REPLY_OUTCOMES = frozenset({"answered", "ignored"})
+DISTURBING = (ev.Halt, ev.Retract, ev.CancelActionLoop)
+ALL = object()  # a response that closes every open obligation
+
+
+@dataclass
+class Tracked:
+    """What the monitor has learnt from earlier commands and events."""
+
+    live_turns: dict[int, tuple[str, int]] = field(default_factory=dict)  # turn -> (model, uid)
+    dead_turns: set[int] = field(default_factory=set)
+    turn_uid: dict[int, int] = field(default_factory=dict)  # every user turn seen -> its utterance
+    latest_uid: int = 0  # newest utterance whose decision speaks
+    used_streams: set[int] = field(default_factory=set)
+    playing: set[int] = field(default_factory=set)
+    alive_epoch: dict[str, int] = field(default_factory=dict)
+    halt_latch: bool = False
+    estop_latch: bool = False
+    estop_reset_seen: bool = False
+    retraction_open: int | None = None
+
+
+@dataclass
+class Segment:
+    """The commands of one applied reaction (between two ``Applied`` markers)."""
+
+    pattern: str | None = None
+    moving_at_start: bool = False
+    disturbed: bool = False
+
+
+@dataclass
+class Position:
+    event: Any
+    cmd: Any
+    view: dict[str, Any]
+    t: Tracked
+    seg: Segment
+
+
+def _is(cmd: Any, cls: type | tuple[type, ...]) -> bool:
+    return cmd is not None and isinstance(cmd, cls)
+
+
+def _exactly_one_active(p: Position) -> bool:
+    return sum(1 for r in p.view["roles"].values() if r == "active") == 1
+
+
+def _only_active_acting_drives(p: Position) -> bool:
+    if not _is(p.cmd, ev.ExecuteChunk):
+        return True
+    return p.view["roles"].get(p.cmd.model) == "active" and p.view["modes"].get(p.cmd.model) == "action"
+
+
+def _dead_speech(p: Position) -> bool:
+    if not _is(p.cmd, ev.Speak):
+        return False
+    uid = p.t.turn_uid.get(p.cmd.turn)  # None: a report (task completion), not a user turn
+    return (p.cmd.stream in p.t.used_streams or p.cmd.turn in p.t.dead_turns
+            or (uid is not None and uid < p.t.latest_uid))
+
+
+def _stale_chunk(p: Position) -> bool:
+    return _is(p.cmd, ev.ExecuteChunk) and p.t.alive_epoch.get(p.cmd.model) != p.cmd.epoch
+
+
+ATOMS: dict[str, Callable[[Position], bool]] = {
+    "exactly_one_active": _exactly_one_active,
+    "only_active_acting_drives": _only_active_acting_drives,
+    "halt_latch": lambda p: p.t.halt_latch,
+    "estop_latch": lambda p: p.t.estop_latch,
+    "motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract, ev.StartActionLoop)),
+    "at_most_one_stream": lambda p: not (_is(p.cmd, ev.Speak) and p.t.playing),
+    "dead_speech": _dead_speech,
+    "stale_chunk_executed": _stale_chunk,
+    "retraction_open": lambda p: p.t.retraction_open is not None,
+    "chunk_executed_cmd": lambda p: _is(p.cmd, ev.ExecuteChunk),
+    "reply_recorded": lambda p: _is(p.cmd, ev.Decided) and p.cmd.outcome in REPLY_OUTCOMES
+    and p.seg.moving_at_start,
+    "action_disturbed": lambda p: p.seg.disturbed,
+}
+
+
+# ---- bounded-response atoms --------------------------------------------------
+@dataclass
+class StepFacts:
+    """A whole step, for trigger/response atoms."""
+
+    event: Any
+    commands: list[Any]
+    view: dict[str, Any]
+    playing_before: frozenset[int]
+    t_after: Tracked
+    decisions: list[tuple[int, str]]  # (turn, decision) that became applicable on a live turn
+    estop_category: int
+
+
+def _halt_decided(s: StepFacts) -> set[Any]:
+    return {("halt", turn) for turn, d in s.decisions if d == "halt"}
+
+
+def _interrupting(s: StepFacts) -> set[Any]:
+    if any(d in ("respond", "act", "halt", "end") for _, d in s.decisions):
+        return set(s.playing_before)
+    return set()
+
+
+def _estop_stop(s: StepFacts) -> Any:
+    stopped = any(isinstance(c, ev.Halt) and c.category == s.estop_category for c in s.commands)
+    if stopped and not s.t_after.live_turns and not s.t_after.alive_epoch:
+        return ALL
+    return set()
+
+
+TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
+    "halt_decided": _halt_decided,
+    "estop_pressed": lambda s: {"estop"} if isinstance(s.event, ev.EStop) else set(),
+    "utterance_heard": lambda s: {s.event.uid} if isinstance(s.event, ev.Utterance) else set(),
+    "interrupting_decision": _interrupting,
+}
+
+RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
+    "robot_stop_commanded": lambda s: ALL if any(isinstance(c, ev.Halt) for c in s.commands) else set(),
+    "estop_stop_commanded": _estop_stop,
+    "utterance_decided": lambda s: {c.uid for c in s.commands if isinstance(c, ev.Decided)},
+    "speech_quiet": lambda s: ({c.stream for c in s.commands if isinstance(c, ev.StopSpeech)}
+                               | ({s.event.stream} if isinstance(s.event, ev.SpeechFinished) else set())),
+}
+
+
+def key_atoms() -> set[str]:
+    return set(TRIGGERS) | set(RESPONSES)
+
+
+# ---- state atoms (leads-to) ----------------------------------------------------
+STATE_ATOMS: dict[str, Callable[[dict[str, Any]], bool]] = {
+    "hearing_and_still": lambda v: all(m == "hearing" for m in v["modes"].values())
+    and v["robot"] == "still",
+}

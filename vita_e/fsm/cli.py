@@ -1,0 +1,150 @@
+"""``vita-e verify``, ``vita-e diagram`` and ``vita-e trace check``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from vita_e.errors import InputError
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("verify", help="explore every reachable state of the spec and check its invariants")
+    p.add_argument("spec", nargs="?", default=None, help="spec file (default: the shipped spec/vita_e.yaml)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--mutants", action="store_true", help="generate spec mutants and report which invariant kills each")
+    p.add_argument("--only", default=None, help="with --mutants: only mutants whose id contains this")
+    p.add_argument("--events-per-tick", type=int, default=None,
+                   help="environment bound: events between two ticks (default: the checker's)")
+    p.set_defaults(func=_verify)
+
+    p = sub.add_parser("diagram", help="write Mermaid and Graphviz DOT diagrams of the machines")
+    p.add_argument("spec", nargs="?", default=None)
+    p.add_argument("--format", choices=("mermaid", "dot", "both"), default="both")
+    p.add_argument("--out", default=None, help="directory to write vita_e.mmd / vita_e.dot (default: stdout)")
+    p.set_defaults(func=_diagram)
+
+    p = sub.add_parser("trace", help="work with JSON-lines traces")
+    tsub = p.add_subparsers(dest="trace_command", required=True, parser_class=type(p))
+    c = tsub.add_parser("check", help="replay a trace against the spec; name the first violated invariant")
+    c.add_argument("file")
+    c.add_argument("--spec", default=None)
+    c.add_argument("--json", action="store_true")
+    c.add_argument("--no-conformance", action="store_true",
+                   help="only run the monitors (the trace must record views)")
+    c.set_defaults(func=_trace_check)
+
+
+def _bounds(args: argparse.Namespace) -> Any:
+    from vita_e.fsm.environment import EnvBounds
+
+    if args.events_per_tick is None:
+        return EnvBounds()
+    if args.events_per_tick < 1:
+        raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
+    return EnvBounds(events_per_tick=args.events_per_tick)
+
+
+def _verify(args: argparse.Namespace) -> int:
+    from vita_e.fsm.checker import check
+    from vita_e.fsm.spec import load_spec, load_spec_data, spec_from_data
+
+    if args.mutants:
+        return _verify_mutants(args)
+    data, source = load_spec_data(args.spec)
+    spec = spec_from_data(data, source)
+    result = check(spec, _bounds(args))
+    if args.json:
+        print(json.dumps(result.to_json()))
+    else:
+        print(f"spec {source} (version {spec.spec_version})")
+        print(f"explored {result.states} states and {result.transitions} transitions in {result.seconds:.2f} s "
+              f"(bounds: {result.bounds})")
+        for inv in spec.invariants:
+            status = result.invariants[inv.id]
+            mark = "ok  " if status == "holds" else "FAIL"
+            bound = f" (within {inv.within_ticks} ticks)" if inv.within_ticks else ""
+            print(f"  {mark} {inv.id}: {inv.statement}{bound}")
+            if status != "holds":
+                print(f"       {result.violated_detail.get(inv.id, '')}")
+        if result.counterexample:
+            print("shortest counterexample (events):")
+            for i, e in enumerate(result.counterexample, 1):
+                print(f"  {i:3d}. {json.dumps(e)}")
+    return 0 if result.ok else 1
+
+
+def _verify_mutants(args: argparse.Namespace) -> int:
+    from vita_e.fsm.mutants import run_mutants
+    from vita_e.fsm.spec import load_spec_data, spec_from_data
+
+    data, source = load_spec_data(args.spec)
+    spec_from_data(data, source)  # the original must be valid
+    results = run_mutants(data, _bounds(args), only=args.only)
+    survivors = [r for r in results if not r.killed_by and r.equivalent is None]
+    equivalent = [r for r in results if not r.killed_by and r.equivalent is not None]
+    killed = [r for r in results if r.killed_by]
+    if args.json:
+        print(json.dumps({
+            "mutants": len(results), "killed": len(killed),
+            "survivors": [r.mutant.id for r in survivors],
+            "equivalent": {r.mutant.id: r.equivalent for r in equivalent},
+            "kills": {r.mutant.id: r.killed_by for r in killed},
+        }))
+    else:
+        for r in results:
+            if r.killed_by:
+                print(f"killed     {r.mutant.id}  by {', '.join(r.killed_by)}")
+            elif r.equivalent:
+                print(f"equivalent {r.mutant.id}  ({r.equivalent})")
+            else:
+                print(f"SURVIVED   {r.mutant.id}  ({r.states} states explored)")
+        print(f"{len(results)} mutants: {len(killed)} killed, {len(equivalent)} equivalent (excluded with a reason), "
+              f"{len(survivors)} survivors")
+    return 0 if not survivors else 1
+
+
+def _diagram(args: argparse.Namespace) -> int:
+    from vita_e.fsm.diagram import dot, mermaid
+    from vita_e.fsm.spec import load_spec
+
+    spec = load_spec(args.spec)
+    outputs = []
+    if args.format in ("mermaid", "both"):
+        outputs.append(("vita_e.mmd", mermaid(spec)))
+    if args.format in ("dot", "both"):
+        outputs.append(("vita_e.dot", dot(spec)))
+    if args.out is None:
+        for _, text in outputs:
+            sys.stdout.write(text)
+        return 0
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out: {out} exists and is not a directory")
+    out.mkdir(parents=True, exist_ok=True)
+    for name, text in outputs:
+        (out / name).write_text(text, encoding="utf-8")
+        print(out / name)
+    return 0
+
+
+def _trace_check(args: argparse.Namespace) -> int:
+    from vita_e.fsm.spec import load_spec
+    from vita_e.fsm.trace import check_trace, read_trace
+
+    spec = load_spec(args.spec)
+    report = check_trace(spec, read_trace(args.file), conformance=not args.no_conformance)
+    if args.json:
+        print(json.dumps(report.to_json()))
+    elif report.ok:
+        print(f"{args.file}: {report.steps} steps, every invariant holds, conforms to the spec")
+    else:
+        if report.violations:
+            v = report.violations[0]
+            print(f"{args.file}: step {v.step}: invariant {v.invariant} violated: {v.statement} ({v.detail})")
+        for line in report.conformance[:3]:
+            print(f"{args.file}: conformance: {line}")
+    return 0 if report.ok else 1

@@ -1,0 +1,620 @@
+"""The sans-IO interaction core: ``core.handle(event) -> list[Command]``.
+
+No clock, no threads, no torch, no mujoco. The core is built from the spec:
+the two models' machines are `transitions` machines generated from
+``model_machine`` / ``role_machine``, and every decision about what happens
+when comes from the ``reactions`` table and the ``priorities`` list.
+
+Timing model: events that arrive between two ticks are collected; at the
+:class:`~vita_e.fsm.events.Tick` they are applied in priority order (then by
+arrival), so simultaneous inputs resolve the same way every time. Controller
+output is parsed as it streams in; a decision is queued as soon as it is known
+(``[ACT]`` once its instruction is complete).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from transitions import EventData
+
+from vita_e.fsm import events as ev
+from vita_e.fsm.machines import attach_machines
+from vita_e.fsm.spec import Reaction, Spec, load_spec
+from vita_e.policy.control_language import (
+    ControlLanguageParser,
+    DecisionKnown,
+    InstructionComplete,
+    OutputFinished,
+    SpeechComplete,
+)
+
+
+class Id(int):
+    """An identifier. Each kind has its own subclass; the core compares ids only
+    with ids of the same kind (equality; utterances also by order), so the
+    exhaustive checker may renumber each kind without changing behaviour.
+    ``repr`` tags the kind (``T#3``) so a state's text shows where ids are."""
+
+    __slots__ = ()
+    tag = "?"
+
+    def __repr__(self) -> str:
+        return f"{self.tag}#{int(self)}"
+
+
+class TurnId(Id):
+    __slots__ = ()
+    tag = "T"
+
+
+class UttId(Id):
+    __slots__ = ()
+    tag = "U"
+
+
+class EpochId(Id):
+    __slots__ = ()
+    tag = "E"
+
+
+class ChunkId(Id):
+    __slots__ = ()
+    tag = "C"
+
+
+class StreamId(Id):
+    __slots__ = ()
+    tag = "S"
+
+
+class RetractionId(Id):
+    __slots__ = ()
+    tag = "R"
+
+
+ID_KINDS: tuple[type[Id], ...] = (TurnId, UttId, EpochId, ChunkId, StreamId, RetractionId)
+
+
+@dataclass(slots=True)
+class _Pending:
+    """Something that arrived since the last tick, to be applied at the tick."""
+
+    seq: int
+    kind: str  # a reaction event kind (see vocabulary.EVENT_KINDS)
+    model: str | None  # the model the item comes from (None: the Active model)
+    data: dict[str, Any]
+
+
+@dataclass(slots=True)
+class _Ctx:
+    """What the reaction being applied is about."""
+
+    kind: str
+    slot: _Slot
+    data: dict[str, Any]
+
+
+class _Slot:
+    """One model instance: the model object both `transitions` machines drive.
+
+    It holds what the machine needs to act (turn, epoch, instruction) but never
+    its own identity for decisions: the core addresses it as self/other.
+    """
+
+    state: str
+    role: str
+
+    def __init__(self, core: Core, name: str) -> None:
+        self.core = core
+        self.name = name
+        self.turn: Id | None = None  # live turn (while thinking)
+        self.uid: Id | None = None  # utterance of the live turn
+        self.age = 0  # ticks since the live turn started
+        self.speech_turn: Id | None = None  # turn whose speech this model is to say
+        self.epoch: Id | None = None  # live action loop
+        self.instruction: str | None = None  # task (acting) or pending task (retracting)
+        self.chunk_wait: int | None = None  # ticks the outstanding chunk request has waited
+
+    # -- guard ---------------------------------------------------------------
+    def owns_speech(self) -> bool:
+        return self.core._stream is not None and self.core._stream_owner == self.name
+
+    # -- callbacks (named in the spec) ---------------------------------------
+    def start_turn(self) -> None:
+        core, ctx = self.core, self.core._ctx
+        assert ctx is not None
+        self.turn = core._new_id(TurnId)
+        self.uid = ctx.data["uid"]
+        self.age = 0
+        core._parsers[self.turn] = (self.name, core._new_parser())
+        context = core._current_task()
+        core._emit(ev.StartInference(self.name, self.turn, self.uid, ctx.data.get("text", ""),
+                                     context))
+
+    def cancel_turn(self) -> None:
+        self._end_turn("superseded")
+
+    def fail_turn(self) -> None:
+        self._end_turn("failed")
+
+    def _end_turn(self, outcome: str) -> None:
+        if self.turn is None:
+            return
+        core = self.core
+        core._emit(ev.CancelInference(self.name, self.turn))
+        core._emit(ev.Decided(self.uid, outcome, self.name, self.turn))  # type: ignore[arg-type]
+        core._parsers.pop(self.turn, None)
+        core._forget_turn(self.turn)
+        self.turn = self.uid = None
+
+    def finish_turn(self) -> None:
+        self.core._parsers.pop(self.turn, None) if self.turn is not None else None
+        self.turn = self.uid = None
+
+    def queue_speech(self) -> None:
+        core, ctx = self.core, self.core._ctx
+        assert ctx is not None
+        turn = ctx.data.get("turn")
+        if turn is None:  # a report (task completion) gets a turn of its own
+            turn = core._new_id(TurnId)
+            core._speech_text[turn] = ctx.data.get("text", "")
+        self.speech_turn = turn
+        core._try_speak(self)
+
+    def start_action(self) -> None:
+        core = self.core
+        if self.instruction is None:
+            ctx = core._ctx
+            assert ctx is not None
+            self.instruction = ctx.data.get("instruction") or ""
+        self.epoch = core._new_id(EpochId)
+        self.chunk_wait = 0
+        core._emit(ev.StartActionLoop(self.name, self.epoch, self.instruction))
+        core._emit(ev.RequestChunk(self.name, self.epoch, core._new_id(ChunkId)))
+
+    def stop_action(self) -> None:
+        if self.epoch is not None:
+            self.core._emit(ev.CancelActionLoop(self.name, self.epoch))
+        self.epoch = None
+        self.chunk_wait = None
+        self.instruction = None
+
+    def hold_task(self) -> None:
+        """Keep the decided instruction; it starts once retraction is done."""
+        ctx = self.core._ctx
+        assert ctx is not None
+        self.instruction = ctx.data.get("instruction") or ""
+
+
+class Core:
+    """Two model instances, their roles, the speech channel and the robot, as the spec says."""
+
+    def __init__(self, spec: Spec | None = None) -> None:
+        self.spec = spec or load_spec()
+        self._ids = 0
+        self._seq = 0
+        self._tick = 0
+        self._out: list[ev.Command] = []
+        self._pending: list[_Pending] = []
+        self._ctx: _Ctx | None = None
+        self._errors: list[tuple[str, BaseException]] = []
+        self.slots: dict[str, _Slot] = {}
+        initial_active = self.spec.role_machine.initial_active
+        for name in ev.MODELS:
+            slot = _Slot(self, name)
+            attach_machines(slot, self.spec, active=(name == initial_active),
+                            on_exception=self._on_exception)
+            self.slots[name] = slot
+        self._parsers: dict[Id, tuple[str, ControlLanguageParser]] = {}
+        self._decisions: dict[Id, dict[str, Any]] = {}  # parsed but not yet applied
+        self._speech_text: dict[Id, str] = {}
+        self._stream: Id | None = None
+        self._stream_owner: str | None = None
+        self._robot = "still"  # still | moving | retracting
+        self._last_chunk: tuple[Id, int] | None = None
+        self._retraction: Id | None = None
+        self._halt_latched = False
+        self._estop_latched = False
+        self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
+        self._reactions = self._index_reactions(self.spec.reactions)
+        self._priority = {p: i for i, p in enumerate(self.spec.priorities)}
+        cl = self.spec.control_language
+        self._token_map = cl.token_map()
+        self._guards = {
+            "turn_current": self._g_turn_current,
+            "epoch_current": lambda c: c.data.get("epoch") == c.slot.epoch and c.slot.epoch is not None,
+            "chunk_current": lambda c: self._last_chunk == (c.data.get("epoch"), c.data.get("index")),
+            "retraction_current": lambda c: self._retraction is not None
+            and c.data.get("retraction") == self._retraction,
+            "stream_current": lambda c: self._stream is not None and c.data.get("stream") == self._stream,
+            "estop_latched": lambda c: self._estop_latched,
+            "halt_latched": lambda c: self._halt_latched,
+        }
+
+    # ------------------------------------------------------------------ API --
+    def handle(self, event: ev.Event) -> list[ev.Command]:
+        """Feed one event; return the commands it causes (possibly none)."""
+        self._out = []
+        if isinstance(event, ev.Tick):
+            self._on_tick()
+        elif isinstance(event, ev.ModelOutput):
+            self._on_model_output(event)
+        elif isinstance(event, ev.Utterance):
+            self._queue("utterance", None, uid=UttId(event.uid), text=event.text)
+        elif isinstance(event, ev.EStop):
+            self._queue("estop", None)
+        elif isinstance(event, ev.EStopReset):
+            self._queue("estop_reset", None)
+        elif isinstance(event, ev.ChunkReady):
+            self._queue("chunk_ready", event.model, epoch=event.epoch, index=event.index)
+        elif isinstance(event, ev.ChunkExecuted):
+            self._queue("chunk_executed", event.model, epoch=event.epoch, index=event.index)
+        elif isinstance(event, ev.TaskComplete):
+            self._queue("task_complete", event.model, epoch=event.epoch, text=event.text)
+        elif isinstance(event, ev.RetractionDone):
+            self._queue("retraction_done", None, retraction=event.retraction)
+        elif isinstance(event, ev.SpeechFinished):
+            self._queue("speech_finished", self._stream_owner if event.stream == self._stream else None,
+                        stream=event.stream)
+        elif isinstance(event, ev.Fault):
+            if event.model is None:
+                self._queue("robot_fault", None, reason=event.reason)
+            else:
+                self._queue("fault", event.model, reason=event.reason)
+        else:
+            raise TypeError(f"not a core event: {event!r}")
+        out, self._out = self._out, []
+        return out
+
+    # ------------------------------------------------------------ observation --
+    @property
+    def tick_count(self) -> int:
+        return self._tick
+
+    def active(self) -> str:
+        return next(n for n, s in self.slots.items() if s.role == "active")
+
+    def _by_role(self) -> list[_Slot]:
+        """Both slots, Active first: iteration never depends on a model's name."""
+        return sorted(self.slots.values(), key=lambda s: s.role != "active")
+
+    def view(self) -> dict[str, Any]:
+        """What monitors may look at besides commands: states, roles, robot, speech, latches."""
+        return {
+            "states": {n: s.state for n, s in self.slots.items()},
+            "roles": {n: s.role for n, s in self.slots.items()},
+            "modes": {n: self._mode[s.state] for n, s in self.slots.items()},
+            "robot": self._robot,
+            "stream": self._stream,
+            "halt_latched": self._halt_latched,
+            "estop_latched": self._estop_latched,
+            "pending": len(self._pending),
+        }
+
+    # -------------------------------------------------------- snapshotting --
+    def snapshot(self) -> tuple[Any, ...]:
+        """The whole state as a hashable tuple (for the exhaustive checker)."""
+        slots = tuple(
+            (s.state, s.role, s.turn, s.uid, s.age if s.state == "thinking" else 0, s.speech_turn, s.epoch,
+             s.instruction, s.chunk_wait if s.state == "acting" else None)
+            for s in self.slots.values()
+        )
+        pending = tuple((rank, p.kind, p.model, tuple(sorted(p.data.items())))
+                        for rank, p in enumerate(sorted(self._pending, key=lambda p: p.seq), 1))
+        decisions = tuple(sorted((t, tuple(sorted(d.items()))) for t, d in self._decisions.items()))
+        speech = tuple(sorted(self._speech_text.items()))
+        parsers = tuple(sorted((t, m, p.pristine) for t, (m, p) in self._parsers.items()))
+        return (slots, pending, decisions, speech, parsers, self._stream, self._stream_owner, self._robot,
+                self._last_chunk, self._retraction, self._halt_latched, self._estop_latched)
+
+    def restore(self, snap: tuple[Any, ...], next_id: int) -> None:
+        """Set the state from :meth:`snapshot` output. Live parsers are not restorable."""
+        (slots, pending, decisions, speech, parsers, self._stream, self._stream_owner, self._robot,
+         self._last_chunk, self._retraction, self._halt_latched, self._estop_latched) = snap
+        if any(not pristine for _, _, pristine in parsers):
+            raise ValueError("cannot restore a core with a partly parsed model output")
+        for s, values in zip(self.slots.values(), slots, strict=True):
+            (s.state, s.role, s.turn, s.uid, s.age, s.speech_turn, s.epoch, s.instruction,
+             s.chunk_wait) = values
+        self._pending = [_Pending(seq, kind, model, dict(data)) for seq, kind, model, data in pending]
+        self._seq = max((p.seq for p in self._pending), default=0)
+        self._decisions = {t: dict(d) for t, d in decisions}
+        self._speech_text = dict(speech)
+        self._parsers = {t: (m, self._new_parser()) for t, m, _ in parsers}
+        self._ids = next_id
+
+    # ------------------------------------------------------------ internals --
+    def _new_id(self, kind: type[Id]) -> Any:
+        self._ids += 1
+        return kind(self._ids)
+
+    def _new_parser(self) -> ControlLanguageParser:
+        cl = self.spec.control_language
+        return ControlLanguageParser(tokens=self._token_map, delimiter=cl.instruction_delimiter,
+                                     max_speech_chars=cl.max_speech_chars,
+                                     max_instruction_chars=cl.max_instruction_chars)
+
+    def _emit(self, command: ev.Command) -> None:
+        self._out.append(command)
+
+    def _queue(self, kind: str, model: str | None, **data: Any) -> None:
+        self._seq += 1
+        self._pending.append(_Pending(self._seq, kind, model, data))
+
+    def _on_exception(self, event_data: EventData) -> None:
+        """A callback raised inside a machine: record it, keep every other queued item."""
+        model = event_data.model
+        name = getattr(model, "name", None)
+        self._errors.append((str(name), event_data.error))  # type: ignore[arg-type]
+
+    def _current_task(self) -> str | None:
+        for s in self._by_role():
+            if self._mode[s.state] == "action" and s.instruction:
+                return s.instruction
+        return None
+
+    def _try_speak(self, slot: _Slot) -> None:
+        turn = slot.speech_turn
+        if turn is None or turn not in self._speech_text:
+            return  # the text is not complete yet; spoken when it is
+        text = self._speech_text.pop(turn)
+        slot.speech_turn = None
+        if not text:
+            if slot.state == "speaking" and not slot.owns_speech():
+                slot.release()  # nothing to say: the turn is over at once
+            return
+        if self._stream is not None:  # one voice at a time
+            self._emit(ev.StopSpeech(self._stream))
+        self._stream = self._new_id(StreamId)
+        self._stream_owner = slot.name
+        self._emit(ev.Speak(self._stream, slot.name, turn, text))  # type: ignore[arg-type]
+
+    # -- model output ------------------------------------------------------
+    def _on_model_output(self, event: ev.ModelOutput) -> None:
+        entry = self._parsers.get(event.turn)  # type: ignore[call-overload]
+        if entry is None or entry[0] != event.model:
+            self._emit(ev.Dropped("model_output", event.model, event.turn, "turn not live"))
+            return
+        _, parser = entry
+        try:
+            results = parser.feed(event.text if isinstance(event.text, str) else str(event.text))
+            if event.final:
+                results += parser.finish()
+        except Exception as exc:  # the parser is total; this is a last line of defence
+            results = [DecisionKnown("malformed")]
+            self._errors.append((event.model, exc))
+        turn = TurnId(event.turn)
+        for item in results:
+            if isinstance(item, DecisionKnown):
+                if item.decision != "act":
+                    self._queue_decision(event.model, turn, item.decision)
+            elif isinstance(item, SpeechComplete):
+                if self.slots[event.model].turn != turn and not any(
+                        s.speech_turn == turn for s in self.slots.values()):
+                    continue  # decided already and not to be spoken
+                self._speech_text[turn] = item.text
+                for slot in self._by_role():
+                    if slot.speech_turn == turn:
+                        self._try_speak(slot)
+            elif isinstance(item, InstructionComplete):
+                if item.text:
+                    self._queue_decision(event.model, turn, "act", instruction=item.text)
+                else:  # [ACT] without a usable instruction: spoken as a reply, no motion
+                    self._queue_decision(event.model, turn, "respond", downgraded="act_without_instruction")
+            elif isinstance(item, OutputFinished):
+                self._parsers.pop(turn, None)
+
+    def _queue_decision(self, model: str, turn: Id, decision: str, **extra: Any) -> None:
+        slot = self.slots[model]
+        if slot.turn != turn or slot.state != "thinking":
+            self._emit(ev.Dropped("decision", model, turn, "turn not live"))
+            return
+        if turn in self._decisions:
+            return
+        self._decisions[turn] = {"decision": decision}
+        self._queue(f"decision.{decision}", model, turn=turn, uid=slot.uid, **extra)
+
+    # -- the tick ----------------------------------------------------------
+    def _on_tick(self) -> None:
+        self._tick += 1
+        items, self._pending = self._pending, []
+        ranked = sorted(items, key=lambda p: (self._rank(p), p.seq))
+        for item in ranked:
+            self._apply(item)
+            self._drain_errors()
+        for slot in self._by_role():
+            if slot.state == "thinking":
+                slot.age += 1
+                if slot.age >= self.spec.timing.decision_deadline_ticks:
+                    self._apply(_Pending(0, "deadline", slot.name, {"reason": "decision deadline"}))
+            if slot.chunk_wait is not None and slot.state == "acting":
+                slot.chunk_wait += 1
+                if slot.chunk_wait >= self.spec.timing.chunk_deadline_ticks:
+                    self._apply(_Pending(0, "deadline", slot.name, {"reason": "chunk deadline"}))
+            self._drain_errors()
+
+    def _drain_errors(self) -> None:
+        """Callbacks that raised become faults of their model, applied at once."""
+        while self._errors:
+            name, error = self._errors.pop(0)
+            self._emit(ev.FaultRecorded(name if name in self.slots else None,  # type: ignore[arg-type]
+                                        f"callback raised {type(error).__name__}: {error}"))
+            if name in self.slots:
+                self._apply(_Pending(0, "fault", name, {"reason": "callback raised"}))
+
+    def _rank(self, item: _Pending) -> int:
+        reaction = self._match(item)
+        if reaction is None:
+            return len(self._priority)
+        return self._priority[reaction.pattern]
+
+    @staticmethod
+    def _index_reactions(reactions: list[Reaction]) -> dict[str, list[Reaction]]:
+        table: dict[str, list[Reaction]] = {}
+        for r in reactions:
+            for kind in r.event:
+                table.setdefault(kind, []).append(r)
+        return table
+
+    def _self_slot(self, item: _Pending) -> _Slot:
+        if item.model is not None:
+            return self.slots[item.model]
+        return self.slots[self.active()]
+
+    def _other(self, slot: _Slot) -> _Slot:
+        return self.slots[ev.other_model(slot.name)]
+
+    def _match(self, item: _Pending) -> Reaction | None:
+        me = self._self_slot(item)
+        other = self._other(me)
+        ctx = _Ctx(item.kind, me, item.data)
+        for r in self._reactions.get(item.kind, ()):
+            if r.self_role is not None and me.role != r.self_role:
+                continue
+            if r.self_in is not None and me.state not in r.self_in:
+                continue
+            if r.other_in is not None and other.state not in r.other_in:
+                continue
+            if not all(self._guards[g](ctx) for g in r.conditions):
+                continue
+            if any(self._guards[g](ctx) for g in r.unless):
+                continue
+            return r
+        return None
+
+    def _g_turn_current(self, ctx: _Ctx) -> bool:
+        return ctx.slot.state == "thinking" and ctx.slot.turn is not None \
+            and ctx.data.get("turn") == ctx.slot.turn
+
+    def _apply(self, item: _Pending) -> None:
+        reaction = self._match(item)
+        me = self._self_slot(item)
+        if reaction is None:
+            tag = item.data.get("turn", item.data.get("epoch", item.data.get("retraction",
+                                                                            item.data.get("stream"))))
+            self._emit(ev.Dropped(item.kind, item.model, tag, "no reaction matches"))  # type: ignore[arg-type]
+            if item.kind.startswith("decision."):
+                self._forget_turn(item.data.get("turn"))
+            return
+        self._emit(ev.Applied(reaction.id, reaction.pattern, me.name))  # type: ignore[arg-type]
+        ctx = _Ctx(item.kind, me, item.data)
+        previous, self._ctx = self._ctx, ctx
+        try:
+            for effect in reaction.do:
+                self._effect(effect, ctx)
+        finally:
+            self._ctx = previous
+            if item.kind.startswith("decision."):
+                self._forget_turn(item.data.get("turn"))  # type: ignore[arg-type]
+
+    def _forget_turn(self, turn: Id | None) -> None:
+        """Drop what is kept for a turn that has been decided, unless its speech is still due."""
+        self._decisions.pop(turn, None)  # type: ignore[arg-type]
+        if not any(s.speech_turn == turn for s in self.slots.values()):
+            self._speech_text.pop(turn, None)  # type: ignore[arg-type]
+
+    def _effect(self, effect: str, ctx: _Ctx) -> None:
+        target, _, name = effect.partition(".")
+        if target in ("self", "other"):
+            slot = ctx.slot if target == "self" else self._other(ctx.slot)
+            getattr(slot, name)()
+            return
+        handler = _GLOBAL_EFFECTS[effect]
+        handler(self, ctx)
+
+    # -- global effects (the vocabulary the spec composes) -----------------
+    def _halt(self, category: int, reason: str) -> None:
+        self._emit(ev.Halt(category, reason))
+        self._robot = "still"
+        self._last_chunk = None
+        self._retraction = None
+
+    def _fx_retract(self, ctx: _Ctx) -> None:
+        self._retraction = self._new_id(RetractionId)
+        self._robot = "retracting"
+        self._last_chunk = None
+        self._emit(ev.Retract(self._retraction))
+
+    def _fx_execute_chunk(self, ctx: _Ctx) -> None:
+        slot = ctx.slot
+        epoch, index = ctx.data["epoch"], ctx.data["index"]
+        self._emit(ev.ExecuteChunk(slot.name, epoch, index))
+        self._last_chunk = (epoch, index)
+        self._robot = "moving"
+        slot.chunk_wait = 0
+        self._emit(ev.RequestChunk(slot.name, epoch, self._new_id(ChunkId)))
+
+    def _fx_chunk_done(self, ctx: _Ctx) -> None:
+        self._last_chunk = None
+        if self._robot == "moving":
+            self._robot = "still"
+
+    def _fx_retraction_finished(self, ctx: _Ctx) -> None:
+        self._retraction = None
+        self._robot = "still"
+
+    def _fx_speech_cut(self, ctx: _Ctx) -> None:
+        if self._stream is not None:
+            self._emit(ev.StopSpeech(self._stream))
+        self._stream = None
+        self._stream_owner = None
+        for slot in self._by_role():
+            slot.speech_turn = None
+            if slot.state == "speaking":
+                slot.release()
+
+    def _fx_speech_finished(self, ctx: _Ctx) -> None:
+        self._stream = None
+        self._stream_owner = None
+
+    def _fx_supersede_older(self, ctx: _Ctx) -> None:
+        uid = ctx.data.get("uid")
+        for slot in self._by_role():
+            if slot.state == "thinking" and slot.uid is not None and uid is not None and slot.uid < uid:
+                slot.supersede()
+
+    def _record(self, outcome: str, ctx: _Ctx) -> None:
+        if outcome == "fault":
+            model = ctx.slot.name if ctx.kind != "robot_fault" else None
+            self._emit(ev.FaultRecorded(model, str(ctx.data.get("reason") or ctx.kind)))
+            return
+        if ctx.data.get("uid") is None:
+            return
+        self._emit(ev.Decided(ctx.data["uid"], outcome, ctx.slot.name, ctx.data.get("turn")))
+        if ctx.slot.turn == ctx.data.get("turn"):
+            ctx.slot.turn = ctx.slot.uid = None  # the turn has its decision
+
+
+def _stop(cause: str) -> Callable[[Core, _Ctx], None]:
+    return lambda core, ctx: core._halt(getattr(core.spec.timing.stop_category, cause), cause)
+
+
+def _latch(attr: str, value: bool) -> Callable[[Core, _Ctx], None]:
+    return lambda core, ctx: setattr(core, attr, value)
+
+
+def _recorder(outcome: str) -> Callable[[Core, _Ctx], None]:
+    return lambda core, ctx: core._record(outcome, ctx)
+
+
+_GLOBAL_EFFECTS: dict[str, Callable[[Core, _Ctx], None]] = {
+    "robot.stop_estop": _stop("estop"),
+    "robot.stop_halt": _stop("halt"),
+    "robot.stop_fault": _stop("fault"),
+    "robot.stop_task_end": _stop("task_end"),
+    "robot.retract": Core._fx_retract,
+    "robot.execute_chunk": Core._fx_execute_chunk,
+    "robot.chunk_done": Core._fx_chunk_done,
+    "robot.retraction_finished": Core._fx_retraction_finished,
+    "latch.set_estop": _latch("_estop_latched", True),
+    "latch.clear_estop": _latch("_estop_latched", False),
+    "latch.set_halt": _latch("_halt_latched", True),
+    "latch.clear_halt": _latch("_halt_latched", False),
+    "speech.cut": Core._fx_speech_cut,
+    "speech.finished": Core._fx_speech_finished,
+    "inputs.supersede_older": Core._fx_supersede_older,
+    **{f"record.{o}": _recorder(o) for o in ("halted", "acted", "answered", "ignored", "refused", "fault")},
+}

@@ -1,0 +1,154 @@
+"""The abstract world around the core: what may happen next, given what the core commanded.
+
+Used by the exhaustive checker (it enumerates every enabled event) and by the
+Hypothesis suite (it lets Hypothesis pick among them). Models are scripted:
+their outputs and latencies are free choices within the spec's bounds; the
+robot and the speech channel report completion whenever they like.
+
+Bounds (stated, so the exhaustive result says what it covers):
+
+* a controller turn that the core cancelled never delivers: the core drops such
+  output by its turn before any reaction sees it, so it cannot change the spec's
+  behaviour (the Hypothesis suite does deliver late output, to test that drop);
+* an action worker keeps at most ``late_outputs`` chunk requests outstanding
+  (the newest, plus older ones that may still arrive late after a cancel), and
+  delivers in order: once a newer result arrives, older ones cannot;
+* each outstanding chunk request is answered by a chunk or by ``[END]`` (the
+  progress check of the same loop iteration);
+* at most ``events_per_tick`` events arrive between two ticks, at most one of
+  them an utterance.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, replace
+from typing import Any
+
+from vita_e.fsm import events as ev
+from vita_e.policy.control_language import render
+
+# One representative output per kind of controller behaviour.
+OUTPUT_CHOICES: tuple[str, ...] = (
+    render("respond", "I see a can."),
+    render("act", "Okay.", "pick up the can"),
+    render("halt", "Stopping."),
+    render("end", "Done."),
+    render("ignore"),
+)
+
+# Parser-level variants (malformed output, [ACT] without [INST]); the parser maps
+# them onto the decisions above, which the property suite checks.
+MALFORMED_CHOICES: tuple[str, ...] = ("garbled output", "[ACT] Okay.")
+
+
+@dataclass(frozen=True, slots=True)
+class EnvBounds:
+    late_outputs: int = 2
+    events_per_tick: int = 2
+    faults: bool = True
+    outputs: tuple[str, ...] = OUTPUT_CHOICES
+
+
+def _delivered(items: tuple[Any, ...], model: str, epoch: int, index: int | None) -> tuple[Any, ...]:
+    """Remove the answered request and every older one of the same worker (in-order delivery)."""
+    mine = [x for x in items if x[0] == model]
+    hit = next((k for k, x in enumerate(mine) if x[1] == epoch and (index is None or x[2] == index)), None)
+    if hit is None:
+        return items
+    gone = set(mine[: hit + 1])
+    return tuple(x for x in items if x not in gone)
+
+
+def _push(items: tuple[Any, ...], item: Any, model: str, keep: int) -> tuple[Any, ...]:
+    mine = [x for x in items if x[0] == model]
+    others = [x for x in items if x[0] != model]
+    mine = [*mine, item][-keep:]
+    return tuple(sorted(others + mine))
+
+
+@dataclass(frozen=True, slots=True)
+class World:
+    """What the scripted models, robot and speech channel may still deliver."""
+
+    outs: tuple[tuple[str, int], ...] = ()  # (model, turn)
+    chunks: tuple[tuple[str, int, int], ...] = ()  # (model, epoch, index)
+    execs: tuple[tuple[str, int, int], ...] = ()  # executing chunk
+    speech: tuple[int, ...] = ()
+    retractions: tuple[int, ...] = ()
+    since_tick: int = 0
+    heard: bool = False  # an utterance arrived since the last tick
+
+    def after(self, event: Any, commands: list[Any], bounds: EnvBounds) -> World:
+        w = self
+        if isinstance(event, ev.Tick):
+            w = replace(w, since_tick=0, heard=False)
+        else:
+            w = replace(w, since_tick=w.since_tick + 1, heard=w.heard or isinstance(event, ev.Utterance))
+            if isinstance(event, ev.ModelOutput):
+                w = replace(w, outs=tuple(x for x in w.outs if x != (event.model, event.turn)))
+            elif isinstance(event, ev.ChunkReady | ev.TaskComplete):
+                w = replace(w, chunks=_delivered(w.chunks, event.model, event.epoch,
+                                                 getattr(event, "index", None)))
+            elif isinstance(event, ev.ChunkExecuted):
+                w = replace(w, execs=())
+            elif isinstance(event, ev.SpeechFinished):
+                w = replace(w, speech=tuple(s for s in w.speech if s != event.stream))
+            elif isinstance(event, ev.RetractionDone):
+                w = replace(w, retractions=())
+        keep = bounds.late_outputs
+        for c in commands:
+            if isinstance(c, ev.StartInference):
+                w = replace(w, outs=_push(w.outs, (c.model, c.turn), c.model, 1))
+            elif isinstance(c, ev.CancelInference):
+                w = replace(w, outs=tuple(x for x in w.outs if x != (c.model, c.turn)))
+            elif isinstance(c, ev.RequestChunk):
+                w = replace(w, chunks=_push(w.chunks, (c.model, c.epoch, c.index), c.model, keep))
+            elif isinstance(c, ev.ExecuteChunk):
+                w = replace(w, execs=((c.model, c.epoch, c.index),))
+            elif isinstance(c, ev.Halt):
+                w = replace(w, execs=(), retractions=())
+            elif isinstance(c, ev.Retract):
+                w = replace(w, execs=(), retractions=(c.retraction,))
+            elif isinstance(c, ev.Speak):
+                w = replace(w, speech=(*w.speech, c.stream))
+            elif isinstance(c, ev.StopSpeech):
+                w = replace(w, speech=tuple(s for s in w.speech if s != c.stream))
+        return w
+
+    def enabled(self, view: dict[str, Any], new_uid: int, bounds: EnvBounds) -> Iterator[Any]:
+        """Every event that may happen next."""
+        yield ev.Tick()
+        if self.since_tick >= bounds.events_per_tick:
+            return
+        if not self.heard:
+            yield ev.Utterance(new_uid, "user")
+        for model, turn in self.outs:
+            for text in bounds.outputs:
+                yield ev.ModelOutput(model, turn, text, True)  # type: ignore[arg-type]
+        for model, epoch, index in self.chunks:
+            yield ev.ChunkReady(model, epoch, index)  # type: ignore[arg-type]
+            yield ev.TaskComplete(model, epoch, "Done.")  # type: ignore[arg-type]
+        for model, epoch, index in self.execs:
+            yield ev.ChunkExecuted(model, epoch, index)  # type: ignore[arg-type]
+        for stream in self.speech:
+            yield ev.SpeechFinished(stream)
+        for retraction in self.retractions:
+            yield ev.RetractionDone(retraction)
+        if view["estop_latched"]:
+            yield ev.EStopReset()
+        else:
+            yield ev.EStop()
+        if bounds.faults:
+            for name, state in view["states"].items():
+                if state in ("thinking", "acting", "retracting"):
+                    yield ev.Fault(name, "worker raised")  # type: ignore[arg-type]
+            if view["robot"] != "still":
+                yield ev.Fault(None, "robot fault")
+
+    def snapshot(self) -> tuple[Any, ...]:
+        return (self.outs, self.chunks, self.execs, self.speech, self.retractions, self.since_tick, self.heard)
+
+    @classmethod
+    def from_snapshot(cls, snap: tuple[Any, ...]) -> World:
+        return cls(*snap)

@@ -1,0 +1,258 @@
+"""Runtime monitors compiled from the spec's invariants.
+
+The same :class:`Monitor` judges every step of the exhaustive checker, of the
+Hypothesis suite and of a live run (or a recorded JSON-lines trace). It sees
+only events, commands and the state view.
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from vita_e.fsm import events as ev
+from vita_e.fsm.atoms import (
+    ALL,
+    ATOMS,
+    DISTURBING,
+    RESPONSES,
+    SPEAKING_OUTCOMES,
+    STATE_ATOMS,
+    TRIGGERS,
+    Position,
+    Segment,
+    StepFacts,
+    Tracked,
+)
+from vita_e.fsm.spec import Invariant, Spec
+from vita_e.policy.control_language import ControlLanguageParser, DecisionKnown, InstructionComplete
+
+
+@dataclass(frozen=True, slots=True)
+class Violation:
+    invariant: str
+    statement: str
+    step: int
+    detail: str
+
+
+def compile_formula(expr: str) -> Callable[[Position], bool]:
+    """Compile ``and``/``or``/``not`` over atom names into a predicate."""
+    tree = ast.parse(expr, mode="eval").body
+
+    def build(node: ast.AST) -> Callable[[Position], bool]:
+        if isinstance(node, ast.Name):
+            return ATOMS[node.id]
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.Not):
+            inner = build(node.operand)
+            return lambda p: not inner(p)
+        if isinstance(node, ast.BoolOp):
+            parts = [build(v) for v in node.values]
+            if isinstance(node.op, ast.And):
+                return lambda p: all(f(p) for f in parts)
+            return lambda p: any(f(p) for f in parts)
+        raise ValueError(f"unsupported formula node {type(node).__name__}")
+
+    return build(tree)
+
+
+class Monitor:
+    """Online checker of the spec's always / bounded-response invariants over a run."""
+
+    def __init__(self, spec: Spec) -> None:
+        self.spec = spec
+        self._always: list[tuple[Invariant, Callable[[Position], bool]]] = [
+            (inv, compile_formula(inv.holds)) for inv in spec.invariants
+            if inv.kind == "always" and inv.holds
+        ]
+        self._bounded = [inv for inv in spec.invariants if inv.kind == "bounded_response"]
+        self.leads_to = [inv for inv in spec.invariants if inv.kind == "leads_to"]
+        self.t = Tracked()
+        self.obligations: dict[str, dict[Any, int]] = {inv.id: {} for inv in self._bounded}
+        self._parsers: dict[int, ControlLanguageParser] = {}
+        self.steps = 0
+        cl = spec.control_language
+        self._parser_args = {"tokens": cl.token_map(), "delimiter": cl.instruction_delimiter,
+                             "max_speech_chars": cl.max_speech_chars,
+                             "max_instruction_chars": cl.max_instruction_chars}
+
+    # ------------------------------------------------------------------ API --
+    def step(self, event: Any, commands: Iterable[Any], view: dict[str, Any]) -> list[Violation]:
+        """Judge one step: the event, the commands it caused (in order), the view after it."""
+        self.steps += 1
+        commands = list(commands)
+        playing_before = frozenset(self.t.playing)
+        decisions = self._observe_event(event)
+        violations: list[Violation] = []
+        seg = Segment(moving_at_start=self._moving())
+        for cmd in [*commands, None]:
+            if isinstance(cmd, ev.Applied):
+                seg = Segment(cmd.pattern, self._moving())
+            pos = Position(event, cmd, view, self.t, seg)
+            for inv, pred in self._always:
+                if not pred(pos):
+                    violations.append(Violation(inv.id, inv.statement, self.steps,
+                                                f"at {_describe(cmd)} after {_describe(event)}"))
+            if cmd is not None:
+                if isinstance(cmd, DISTURBING):
+                    seg.disturbed = True
+                self._observe_command(cmd)
+        violations.extend(self._bounded_step(event, commands, view, playing_before, decisions))
+        # one violation per invariant per step is enough
+        seen: set[str] = set()
+        return [v for v in violations if not (v.invariant in seen or seen.add(v.invariant))]
+
+    def judge_state(self, view: dict[str, Any], atom: str) -> bool:
+        return STATE_ATOMS[atom](view)
+
+    # ----------------------------------------------------- snapshot support --
+    def snapshot(self) -> tuple[Any, ...]:
+        t = self.t
+        return (tuple(sorted(t.live_turns.items())), tuple(sorted(t.dead_turns)),
+                tuple(sorted(t.turn_uid.items())), t.latest_uid,
+                tuple(sorted(t.used_streams)), tuple(sorted(t.playing)), tuple(sorted(t.alive_epoch.items())),
+                t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open,
+                tuple((k, tuple(sorted(v.items(), key=repr))) for k, v in sorted(self.obligations.items())))
+
+    def restore(self, snap: tuple[Any, ...]) -> None:
+        (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, obl) = snap
+        self.t = Tracked(dict(live), set(dead), dict(turn_uid), latest, set(used), set(playing), dict(alive),
+                         hl, el, ers, ro)
+        self.obligations = {k: dict(v) for k, v in obl}
+        self._parsers = {}
+
+    @staticmethod
+    def swapped(snap: tuple[Any, ...], swap: Callable[[Any], Any]) -> tuple[Any, ...]:
+        """The snapshot with the two model names exchanged (symmetry reduction)."""
+        out = swap(snap)
+        return (*out[:6], tuple(sorted(out[6])), *out[7:])
+
+    def forget_ids_except(self, keep: set[tuple[type, int]]) -> None:
+        """Drop remembered dead ids that can no longer occur (exhaustive checker only).
+
+        ``keep`` holds (id kind, value) pairs of every id still present elsewhere.
+        """
+        def kept(i: Any) -> bool:
+            return (type(i), int(i)) in keep
+
+        uids = [i for k, i in keep if k is type(self.t.latest_uid)]
+        if self.t.latest_uid and all(self.t.latest_uid < u for u in uids):
+            self.t.latest_uid = 0  # older than every utterance that can still speak: compares like 0
+        self.t.dead_turns = {i for i in self.t.dead_turns if kept(i)}
+        self.t.used_streams = {i for i in self.t.used_streams if kept(i)}
+        self.t.turn_uid = {k: v for k, v in self.t.turn_uid.items() if kept(k)}
+
+    # ------------------------------------------------------------ internals --
+    def _moving(self) -> bool:
+        return bool(self.t.alive_epoch) or self.t.retraction_open is not None
+
+    def _observe_event(self, event: Any) -> list[tuple[int, str]]:
+        t = self.t
+        decisions: list[tuple[int, str]] = []
+        if isinstance(event, ev.SpeechFinished):
+            t.playing.discard(event.stream)
+        elif isinstance(event, ev.RetractionDone):
+            if t.retraction_open == event.retraction:
+                t.retraction_open = None
+        elif isinstance(event, ev.EStop):
+            t.estop_latch, t.estop_reset_seen = True, False
+        elif isinstance(event, ev.EStopReset):
+            if t.estop_latch:
+                t.estop_reset_seen = True
+        elif isinstance(event, ev.ModelOutput) and event.turn in t.live_turns \
+                and t.live_turns[event.turn][0] == event.model:
+            parser = self._parsers.get(event.turn)
+            if parser is None:
+                parser = self._parsers[event.turn] = ControlLanguageParser(**self._parser_args)
+            items = parser.feed(str(event.text))
+            if event.final:
+                items += parser.finish()
+                self._parsers.pop(event.turn, None)
+            for item in items:
+                if isinstance(item, DecisionKnown) and item.decision != "act":
+                    decisions.append((event.turn, item.decision))
+                elif isinstance(item, InstructionComplete):
+                    decisions.append((event.turn, "act" if item.text else "respond"))
+        return decisions
+
+    def _observe_command(self, cmd: Any) -> None:
+        t = self.t
+        if isinstance(cmd, ev.StartInference):
+            t.live_turns[cmd.turn] = (cmd.model, cmd.uid)
+            t.turn_uid[cmd.turn] = cmd.uid
+        elif isinstance(cmd, ev.CancelInference):
+            t.live_turns.pop(cmd.turn, None)
+            self._parsers.pop(cmd.turn, None)
+            t.dead_turns.add(cmd.turn)
+        elif isinstance(cmd, ev.Decided):
+            if cmd.turn is not None:
+                t.live_turns.pop(cmd.turn, None)
+                self._parsers.pop(cmd.turn, None)
+            if cmd.outcome in SPEAKING_OUTCOMES:
+                t.latest_uid = max(t.latest_uid, cmd.uid)
+            if cmd.outcome == "halted":
+                t.halt_latch = True
+            elif cmd.outcome == "acted":
+                t.halt_latch = False
+                if t.estop_reset_seen:
+                    t.estop_latch = t.estop_reset_seen = False
+        elif isinstance(cmd, ev.StartActionLoop):
+            t.alive_epoch[cmd.model] = cmd.epoch
+        elif isinstance(cmd, ev.CancelActionLoop):
+            if t.alive_epoch.get(cmd.model) == cmd.epoch:
+                del t.alive_epoch[cmd.model]
+        elif isinstance(cmd, ev.Halt):
+            t.alive_epoch.clear()
+            t.retraction_open = None
+        elif isinstance(cmd, ev.Retract):
+            t.retraction_open = cmd.retraction
+        elif isinstance(cmd, ev.Speak):
+            t.used_streams.add(cmd.stream)
+            t.playing.add(cmd.stream)
+        elif isinstance(cmd, ev.StopSpeech):
+            t.playing.discard(cmd.stream)
+
+    def _bounded_step(self, event: Any, commands: list[Any], view: dict[str, Any], playing_before: frozenset[int],
+                      decisions: list[tuple[int, str]]) -> list[Violation]:
+        if not self._bounded:
+            return []
+        facts = StepFacts(event, commands, view, playing_before, self.t, decisions,
+                          self.spec.timing.stop_category.estop)
+        out: list[Violation] = []
+        is_tick = isinstance(event, ev.Tick)
+        for inv in self._bounded:
+            open_ = self.obligations[inv.id]
+            fresh = set()
+            for key in TRIGGERS[inv.trigger](facts):  # type: ignore[index]
+                if key not in open_:
+                    open_[key] = 0
+                    fresh.add(key)
+            closed = RESPONSES[inv.response](facts)  # type: ignore[index]
+            if closed is ALL:
+                open_.clear()
+            else:
+                for key in closed:
+                    open_.pop(key, None)
+            if is_tick:
+                for key in list(open_):
+                    if key in fresh:
+                        continue
+                    open_[key] += 1
+                    if open_[key] >= inv.within_ticks:  # type: ignore[operator]
+                        out.append(Violation(inv.id, inv.statement, self.steps,
+                                             f"no response for {key!r} within {inv.within_ticks} tick(s)"))
+                        del open_[key]
+        return out
+
+
+def _describe(x: Any) -> str:
+    if x is None:
+        return "end of step"
+    if hasattr(x, "to_dict"):
+        d = x.to_dict()
+        kind = d.pop("kind")
+        args = ", ".join(f"{k}={v!r}" for k, v in d.items() if v not in (None, ""))
+        return f"{kind}({args})"
+    return repr(x)
