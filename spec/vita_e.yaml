@@ -42,6 +42,8 @@ control_language:
   max_instruction_chars: 200
 
 # The per-model machine. It does not know whether it is model I or II.
+# Stopping and cancelling callbacks run `after` the state change: in `transitions`
+# a failing `before` callback aborts the transition, and a stop must never be undone.
 model_machine:
   initial: idle
   states:
@@ -52,8 +54,8 @@ model_machine:
     - {name: retracting, mode: action, doc: "robot retracts along the action stack; its task starts when retraction is done"}
   transitions:
     - {trigger: hear, source: [idle, speaking], dest: thinking, after: start_turn}
-    - {trigger: hear, source: thinking, dest: thinking, before: cancel_turn, after: start_turn}
-    - {trigger: supersede, source: thinking, dest: idle, before: cancel_turn}
+    - {trigger: hear, source: thinking, dest: thinking, after: [cancel_turn, start_turn]}
+    - {trigger: supersede, source: thinking, dest: idle, after: cancel_turn}
     - {trigger: respond, source: thinking, dest: speaking, after: queue_speech}
     - {trigger: ignore, source: thinking, dest: speaking, conditions: owns_speech, after: finish_turn}
     - {trigger: ignore, source: thinking, dest: idle, unless: owns_speech, after: finish_turn}
@@ -61,19 +63,19 @@ model_machine:
     - {trigger: switch, source: thinking, dest: retracting, after: [hold_task, queue_speech]}
     - {trigger: retracted, source: retracting, dest: acting, after: start_action}
     - {trigger: halt, source: thinking, dest: speaking, after: queue_speech}
-    - {trigger: end_task, source: acting, dest: speaking, before: stop_action, after: queue_speech}
+    - {trigger: end_task, source: acting, dest: speaking, after: [stop_action, queue_speech]}
     - {trigger: release, source: speaking, dest: idle}
     # Preemption ends a model's output (speech, action) but never a turn that is
     # still thinking: older turns are superseded explicitly (inputs.supersede_older).
     - {trigger: preempt, source: [idle, speaking], dest: idle}
-    - {trigger: preempt, source: [acting, retracting], dest: idle, before: stop_action}
+    - {trigger: preempt, source: [acting, retracting], dest: idle, after: stop_action}
     - {trigger: preempt, source: thinking, dest: thinking}
-    - {trigger: abort, source: thinking, dest: idle, before: cancel_turn}
+    - {trigger: abort, source: thinking, dest: idle, after: cancel_turn}
     - {trigger: abort, source: [idle, speaking], dest: idle}
-    - {trigger: abort, source: [acting, retracting], dest: idle, before: stop_action}
-    - {trigger: fail, source: thinking, dest: idle, before: fail_turn}
+    - {trigger: abort, source: [acting, retracting], dest: idle, after: stop_action}
+    - {trigger: fail, source: thinking, dest: idle, after: fail_turn}
     - {trigger: fail, source: [idle, speaking], dest: idle}
-    - {trigger: fail, source: [acting, retracting], dest: idle, before: stop_action}
+    - {trigger: fail, source: [acting, retracting], dest: idle, after: stop_action}
 
 # The role machine, one per model; the reactions keep exactly one Active.
 role_machine:
@@ -263,6 +265,10 @@ invariants:
     trigger: interrupting_decision
     response: speech_quiet
     within_ticks: 1
+  - id: well_formed
+    statement: Every effect the reactions fire is a transition the machines allow in that state (no internal error).
+    kind: always
+    holds: not internal_error
   - id: returns_to_hearing
     statement: No deadlock - from every reachable state the system can return to Hearing with the robot still.
     kind: leads_to

@@ -42,6 +42,7 @@ class Tracked:
     estop_latch: bool = False
     estop_reset_seen: bool = False
     retraction_open: int | None = None
+    closed_turns: set[int] = field(default_factory=set)  # turns whose output stream has ended
 
 
 @dataclass
@@ -88,6 +89,21 @@ def _stale_chunk(p: Position) -> bool:
     return _is(p.cmd, ev.ExecuteChunk) and p.t.alive_epoch.get(p.cmd.model) != p.cmd.epoch
 
 
+# Command atoms only depend on the command at hand: at any other kind of
+# command (or at the end of a step) they have their default value. The monitor
+# uses this to evaluate a formula only where it can change.
+CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
+    "only_active_acting_drives": ((ev.ExecuteChunk,), True),
+    "motion_commanded": ((ev.ExecuteChunk, ev.Retract, ev.StartActionLoop), False),
+    "at_most_one_stream": ((ev.Speak,), True),
+    "dead_speech": ((ev.Speak,), False),
+    "stale_chunk_executed": ((ev.ExecuteChunk,), False),
+    "internal_error": ((ev.FaultRecorded,), False),
+    "chunk_executed_cmd": ((ev.ExecuteChunk,), False),
+    "reply_recorded": ((ev.Decided,), False),
+}
+VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
+
 ATOMS: dict[str, Callable[[Position], bool]] = {
     "exactly_one_active": _exactly_one_active,
     "only_active_acting_drives": _only_active_acting_drives,
@@ -97,6 +113,7 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "at_most_one_stream": lambda p: not (_is(p.cmd, ev.Speak) and p.t.playing),
     "dead_speech": _dead_speech,
     "stale_chunk_executed": _stale_chunk,
+    "internal_error": lambda p: _is(p.cmd, ev.FaultRecorded) and p.cmd.reason.startswith("internal: "),
     "retraction_open": lambda p: p.t.retraction_open is not None,
     "chunk_executed_cmd": lambda p: _is(p.cmd, ev.ExecuteChunk),
     "reply_recorded": lambda p: _is(p.cmd, ev.Decided) and p.cmd.outcome in REPLY_OUTCOMES
@@ -113,10 +130,12 @@ class StepFacts:
     event: Any
     commands: list[Any]
     view: dict[str, Any]
-    playing_before: frozenset[int]
     t_after: Tracked
     decisions: list[tuple[int, str]]  # (turn, decision) that became applicable on a live turn
     estop_category: int
+    playing_before: frozenset[int]
+    live_before: frozenset[int]  # controller turns in flight before the step
+    epochs_before: frozenset[int]  # action loops alive before the step
 
 
 def _halt_decided(s: StepFacts) -> set[Any]:
@@ -124,21 +143,50 @@ def _halt_decided(s: StepFacts) -> set[Any]:
 
 
 def _interrupting(s: StepFacts) -> set[Any]:
-    if any(d in ("respond", "act", "halt", "end") for _, d in s.decisions):
-        return set(s.playing_before)
-    return set()
+    """(turn, stream): a live turn decided something real while ``stream`` played."""
+    return {(turn, stream) for turn, d in s.decisions if d in ("respond", "act", "halt", "end")
+            for stream in s.playing_before}
 
 
-def _estop_stop(s: StepFacts) -> Any:
-    stopped = any(isinstance(c, ev.Halt) and c.category == s.estop_category for c in s.commands)
-    if stopped and not s.t_after.live_turns and not s.t_after.alive_epoch:
-        return ALL
-    return set()
+def _speech_quiet(s: StepFacts) -> Any:
+    """Closes (turn, stream) when the stream stops, or when the turn is cancelled before it decides."""
+    stopped = {c.stream for c in s.commands if isinstance(c, ev.StopSpeech)}
+    if isinstance(s.event, ev.SpeechFinished):
+        stopped.add(s.event.stream)
+    cancelled = {c.turn for c in s.commands if isinstance(c, ev.CancelInference)}
+    return _Closing(lambda key: key[1] in stopped or key[0] in cancelled)
+
+
+@dataclass(frozen=True, slots=True)
+class _Closing:
+    """A response given as a predicate over open keys."""
+
+    closes: Callable[[Any], bool]
+
+
+def _estop_pressed(s: StepFacts) -> set[Any]:
+    """The stop itself, and every inference and action loop in flight when it was pressed."""
+    if not isinstance(s.event, ev.EStop):
+        return set()
+    return {"estop"} | {("turn", t) for t in s.live_before} | {("epoch", e) for e in s.epochs_before}
+
+
+def _estop_stop(s: StepFacts) -> set[Any]:
+    closed: set[Any] = set()
+    for c in s.commands:
+        if isinstance(c, ev.Halt):
+            if c.category == s.estop_category:
+                closed.add("estop")
+        elif isinstance(c, ev.CancelInference):
+            closed.add(("turn", c.turn))
+        elif isinstance(c, ev.CancelActionLoop):
+            closed.add(("epoch", c.epoch))
+    return closed
 
 
 TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
     "halt_decided": _halt_decided,
-    "estop_pressed": lambda s: {"estop"} if isinstance(s.event, ev.EStop) else set(),
+    "estop_pressed": _estop_pressed,
     "utterance_heard": lambda s: {s.event.uid} if isinstance(s.event, ev.Utterance) else set(),
     "interrupting_decision": _interrupting,
 }
@@ -147,8 +195,7 @@ RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
     "robot_stop_commanded": lambda s: ALL if any(isinstance(c, ev.Halt) for c in s.commands) else set(),
     "estop_stop_commanded": _estop_stop,
     "utterance_decided": lambda s: {c.uid for c in s.commands if isinstance(c, ev.Decided)},
-    "speech_quiet": lambda s: ({c.stream for c in s.commands if isinstance(c, ev.StopSpeech)}
-                               | ({s.event.stream} if isinstance(s.event, ev.SpeechFinished) else set())),
+    "speech_quiet": _speech_quiet,
 }
 
 

@@ -11,7 +11,11 @@ Leads-to invariants are checked on the explored graph by backward reachability.
 from __future__ import annotations
 
 import dataclasses
+from array import array
+import functools
 import hashlib
+import multiprocessing
+import os
 import re
 import time
 from collections import deque
@@ -20,7 +24,7 @@ from typing import Any
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import ID_KINDS, Core, Id, UttId
-from vita_e.fsm.environment import EnvBounds, World
+from vita_e.fsm.environment import EnvBounds, World, representative_outputs
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec
 
@@ -51,17 +55,9 @@ _ID_RE = re.compile(r"([A-Z])#(\d+)")
 _KIND_BY_TAG = {k.tag: k for k in ID_KINDS}
 
 
-def _swap_names(x: Any) -> Any:
-    if type(x) is str:
-        return _SWAP.get(x, x)
-    if type(x) is tuple:
-        return tuple(_swap_names(y) for y in x)
-    return x
-
-
-def present_ids(*parts: Any) -> set[tuple[type, int]]:
-    """Every (id kind, value) in some snapshots, read off their text."""
-    return {(_KIND_BY_TAG[t], int(v)) for t, v in _ID_RE.findall(repr(parts))}
+def present_ids(*parts: Any) -> set[tuple[str, int]]:
+    """Every (id kind tag, value) in some snapshots, read off their text."""
+    return {(t, int(v)) for t, v in _ID_RE.findall(repr(parts))}
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,44 +76,48 @@ class Explorer:
 
     def __init__(self, spec: Spec, bounds: EnvBounds | None = None) -> None:
         self.spec = spec
-        self.bounds = bounds or EnvBounds()
+        bounds = bounds or EnvBounds()
+        if bounds.outputs is None:
+            bounds = dataclasses.replace(bounds, outputs=representative_outputs(spec))
+        self.bounds = bounds
         self.core = Core(spec)
         self.monitor = Monitor(spec)
 
     def initial(self) -> tuple[Any, ...]:
         return (self.core.snapshot(), World().snapshot(), self.monitor.snapshot())
 
-    def canonical(self, state: tuple[Any, ...]) -> Canonical:
-        """Key equal for states equal up to renumbering ids (per kind) and naming the models."""
-        core_snap, world_snap, mon_snap = state
-        slots = core_snap[0]
-        swapped = slots[0][1] != "active" and slots[1][1] == "active"
-        if swapped:  # name the Active model I
-            core_snap = _swap_names(core_snap)
-            core_snap = ((core_snap[0][1], core_snap[0][0]), *core_snap[1:])
-            world_snap = _swap_names(world_snap)
-            world_snap = (tuple(sorted(world_snap[0])), tuple(sorted(world_snap[1])), *world_snap[2:])
-            mon_snap = Monitor.swapped(mon_snap, _swap_names)
-        text = repr((core_snap, world_snap, mon_snap))
-        found = _ID_RE.findall(text)
-        values: dict[str, set[int]] = {}
-        for tag, value in found:
-            values.setdefault(tag, set()).add(int(value))
-        table = {(tag, v): i for tag, vs in values.items() for i, v in enumerate(sorted(vs), 1)}
-        canon = _ID_RE.sub(lambda m: f"{m.group(1)}#{table[(m.group(1), int(m.group(2)))]}", text)
+    def canonical(self, state: tuple[Any, ...], text: str | None = None) -> Canonical:
+        """Key equal for states equal up to renumbering ids (per kind) and naming the models.
+
+        Works on the state's text: ids print as ``T#3``; no order in a snapshot depends
+        on a model's name, so exchanging 'I' and 'II' in the text mirrors the state.
+        """
+        text = text if text is not None else repr(state)
+        swapped = state[0][0][0][0] == "II"  # the Active model is named I in the key
+        parts = _ID_RE.split(text)  # literal, tag, value, literal, tag, value, ..., literal
+        tags, values = parts[1::3], parts[2::3]
+        by_tag: dict[str, set[int]] = {}
+        for tag, value in zip(tags, values, strict=True):
+            by_tag.setdefault(tag, set()).add(int(value))
+        table = {(tag, v): i for tag, vs in by_tag.items() for i, v in enumerate(sorted(vs), 1)}
+        ranks = array("H", [table[(t, int(v))] for t, v in zip(tags, values, strict=True)])
+        literal = "#".join(parts[0::3])
+        if swapped:
+            literal = literal.replace("'II'", "\x01").replace("'I'", "'II'").replace("\x01", "'I'")
+        digest = hashlib.blake2b(literal.encode(), digest_size=16)
+        digest.update("".join(tags).encode())
+        digest.update(ranks.tobytes())
         max_id = max(table.values(), default=0)
         max_raw = max((v for _, v in table), default=0)
-        return Canonical(hashlib.blake2b(canon.encode(), digest_size=16).digest(), table, swapped, max_id,
-                         max_raw)
+        return Canonical(digest.digest(), table, swapped, max_id, max_raw)
 
     def successors(self, state: tuple[Any, ...], max_id: int
-                   ) -> list[tuple[Any, tuple[Any, ...] | None, list[Any]]]:
-        """[(event, next concrete state or None if it violates, violations)]."""
+                   ) -> list[tuple[Any, tuple[Any, ...] | None, Any]]:
+        """[(event, next concrete state or None if it violates, its text or the violations)]."""
         core_snap, world_snap, mon_snap = state
         world = World.from_snapshot(world_snap)
         next_id = max_id + 1
-        self.core.restore(core_snap, next_id)
-        view = self.core.view()
+        view = self.core.view_of_snapshot(core_snap)
         out = []
         for event in list(world.enabled(view, next_id, self.bounds)):
             if isinstance(event, ev.Utterance):
@@ -131,14 +131,16 @@ class Explorer:
                 continue
             new_world = world.after(event, commands, self.bounds)
             core_snap2, world_snap2 = self.core.snapshot(), new_world.snapshot()
+            core_text, world_text = repr(core_snap2), repr(world_snap2)
             # dead ids the monitor remembers matter only while something else can still refer to them
-            self.monitor.forget_ids_except(present_ids(core_snap2, world_snap2))
-            out.append((event, (core_snap2, world_snap2, self.monitor.snapshot()), []))
+            self.monitor.forget_ids_except({(t, int(v)) for t, v in _ID_RE.findall(core_text + world_text)})
+            mon_snap2 = self.monitor.snapshot()
+            out.append((event, (core_snap2, world_snap2, mon_snap2),
+                        f"({core_text}, {world_text}, {mon_snap2!r})"))
         return out
 
     def view_of(self, state: tuple[Any, ...]) -> dict[str, Any]:
-        self.core.restore(state[0], 1 << 30)
-        return self.core.view()
+        return self.core.view_of_snapshot(state[0])
 
 
 def _canonical_event(event: Any, canon: Canonical) -> Any:
@@ -152,11 +154,52 @@ def _canonical_event(event: Any, canon: Canonical) -> Any:
     return type(event)(**{f.name: conv(getattr(event, f.name), f.name) for f in dataclasses.fields(event)})
 
 
+_WORKER: dict[str, Any] = {}
+
+
+def _init_worker(spec_data: dict[str, Any], bounds: EnvBounds) -> None:
+    from vita_e.fsm.spec import spec_from_data
+
+    _WORKER["explorer"] = Explorer(spec_from_data(spec_data), bounds)
+    _WORKER["shipped"] = set()  # keys whose state this worker has already sent to the main process
+
+
+def _expand_batch(batch: list[tuple[tuple[Any, ...], Canonical]], explorer: Explorer | None = None,
+                  atoms: tuple[str, ...] = (), ship_light: bool = False) -> list[Any]:
+    """Expand states: for each, the leads-to atoms it satisfies and its successors."""
+    explorer = explorer or _WORKER["explorer"]
+    out = []
+    for state, canon in batch:
+        if not canon.table and canon.max_raw:  # shipped without its table: recompute it here
+            canon = explorer.canonical(state)
+        hits = tuple(a for a in atoms if _is_target(explorer, state, a, explorer.spec))
+        succ = []
+        for event, nxt, info in explorer.successors(state, canon.max_raw):
+            cev = _canonical_event(event, canon)
+            if nxt is None:
+                succ.append((cev, None, None, [(v.invariant, v.detail) for v in info]))
+            else:
+                nc = explorer.canonical(nxt, info)
+                if ship_light:
+                    nc = Canonical(nc.key, {}, nc.swapped, nc.max_id, nc.max_raw)
+                    shipped = _WORKER["shipped"]
+                    if nc.key in shipped:
+                        nxt = ()  # the main process has this state already
+                    else:
+                        shipped.add(nc.key)
+                succ.append((cev, nxt, nc, None))
+        out.append((hits, succ))
+    return out
+
+
 def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_000,
-          time_limit: float | None = None, stop_at_first: bool = False) -> CheckResult:
-    """Explore every reachable state; judge every transition; then leads-to."""
+          time_limit: float | None = None, stop_at_first: bool = False,
+          workers: int | None = None) -> CheckResult:
+    """Explore every reachable state (breadth first, level by level); judge every transition;
+    then check leads-to on the explored graph. ``workers`` > 1 expands each level in parallel."""
     start = time.perf_counter()
     explorer = Explorer(spec, bounds)
+    bounds = explorer.bounds
     init = explorer.initial()
     init_c = explorer.canonical(init)
     # key -> (parent key, canonical event); the event is expressed in the parent's canonical ids
@@ -164,38 +207,57 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     edges: dict[bytes, list[bytes]] = {}
     targets: dict[str, set[bytes]] = {}
     leads = [inv for inv in spec.invariants if inv.kind == "leads_to"]
-    queue: deque[tuple[tuple[Any, ...], Canonical]] = deque([(init, init_c)])
+    atoms = tuple(dict.fromkeys(a for inv in leads for a in (inv.target, inv.source)
+                                if a not in (None, "any")))
+    frontier: list[tuple[tuple[Any, ...], Canonical]] = [(init, init_c)]
     transitions = 0
     first: dict[str, tuple[list[Any], str]] = {}
     complete = True
-    while queue:
-        if len(parent) > max_states or (time_limit and time.perf_counter() - start > time_limit):
-            complete = False
-            break
-        state, canon = queue.popleft()
-        for inv in leads:
-            for atom in (inv.target, inv.source):
-                if atom not in (None, "any") and _is_target(explorer, state, atom, spec):
+    workers = workers if workers is not None else min(2, os.cpu_count() or 1)
+    pool = None
+    try:
+        while frontier:
+            if len(parent) > max_states or (time_limit and time.perf_counter() - start > time_limit):
+                complete = False
+                break
+            if workers > 1 and len(frontier) >= 64:
+                if pool is None:
+                    ctx = multiprocessing.get_context("fork")
+                    pool = ctx.Pool(workers, _init_worker, (spec.model_dump(mode="python"), bounds))
+                size = max(1, len(frontier) // (workers * 4))
+                chunks = [frontier[i:i + size] for i in range(0, len(frontier), size)]
+                expanded = [r for part in pool.imap(functools.partial(_expand_batch, atoms=atoms,
+                                                                       ship_light=True), chunks)
+                            for r in part]
+            else:
+                expanded = _expand_batch(frontier, explorer, atoms)
+            nxt_frontier: list[tuple[tuple[Any, ...], Canonical]] = []
+            stop = False
+            for (_, canon), (hits, succ) in zip(frontier, expanded, strict=True):
+                for atom in hits:
                     targets.setdefault(atom, set()).add(canon.key)
-        succ: list[bytes] = []
-        for event, nxt, violations in explorer.successors(state, canon.max_raw):
-            transitions += 1
-            if nxt is None:
-                for v in violations:
-                    if v.invariant not in first:
-                        first[v.invariant] = (_path(parent, canon.key) + [_canonical_event(event, canon)],
-                                              v.detail)
-                if stop_at_first:
-                    queue.clear()
-                    complete = False
-                    break
-                continue
-            nc = explorer.canonical(nxt)
-            succ.append(nc.key)
-            if nc.key not in parent:
-                parent[nc.key] = (canon.key, _canonical_event(event, canon))
-                queue.append((nxt, nc))
-        edges[canon.key] = succ
+                keys: list[bytes] = []
+                for cev, nxt, nc, violations in succ:
+                    transitions += 1
+                    if nxt is None:
+                        for inv_id, detail in violations:
+                            if inv_id not in first:
+                                first[inv_id] = (_path(parent, canon.key) + [cev], detail)
+                        stop = stop or stop_at_first
+                        continue
+                    keys.append(nc.key)
+                    if nc.key not in parent:
+                        assert nxt, "a worker withheld a state the main process never saw"
+                        parent[nc.key] = (canon.key, cev)
+                        nxt_frontier.append((nxt, nc))
+                edges[canon.key] = keys
+            if stop:
+                complete = False
+                break
+            frontier = nxt_frontier
+    finally:
+        if pool is not None:
+            pool.terminate()
 
     # leads-to: every explored state must reach a target state
     for inv in leads:
@@ -225,11 +287,11 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     if first:
         shortest = min(first, key=lambda k: len(first[k][0]))
         counterexample = per_invariant[shortest]
-    b = explorer.bounds
+    b = bounds
     return CheckResult(len(parent), transitions, time.perf_counter() - start, invariants, counterexample,
                        {k: v[1] for k, v in first.items()}, per_invariant, complete,
                        {"late_outputs": b.late_outputs, "events_per_tick": b.events_per_tick,
-                        "faults": b.faults, "output_choices": len(b.outputs)})
+                        "faults": b.faults, "outputs": list(b.outputs or ())})
 
 
 def replay_concrete(spec: Spec, bounds: EnvBounds, path: list[Any]) -> list[Any]:

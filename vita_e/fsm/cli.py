@@ -83,7 +83,16 @@ def _verify_mutants(args: argparse.Namespace) -> int:
 
     data, source = load_spec_data(args.spec)
     spec_from_data(data, source)  # the original must be valid
-    results = run_mutants(data, _bounds(args), only=args.only)
+    results = []
+    for r in run_mutants(data, _bounds(args), only=args.only):
+        results.append(r)
+        if not args.json:
+            if r.killed_by:
+                print(f"killed     {r.mutant.id}  by {', '.join(r.killed_by)}", flush=True)
+            elif r.equivalent:
+                print(f"equivalent {r.mutant.id}  ({r.equivalent})", flush=True)
+            else:
+                print(f"SURVIVED   {r.mutant.id}  ({r.states} states explored)", flush=True)
     survivors = [r for r in results if not r.killed_by and r.equivalent is None]
     equivalent = [r for r in results if not r.killed_by and r.equivalent is not None]
     killed = [r for r in results if r.killed_by]
@@ -95,13 +104,6 @@ def _verify_mutants(args: argparse.Namespace) -> int:
             "kills": {r.mutant.id: r.killed_by for r in killed},
         }))
     else:
-        for r in results:
-            if r.killed_by:
-                print(f"killed     {r.mutant.id}  by {', '.join(r.killed_by)}")
-            elif r.equivalent:
-                print(f"equivalent {r.mutant.id}  ({r.equivalent})")
-            else:
-                print(f"SURVIVED   {r.mutant.id}  ({r.states} states explored)")
         print(f"{len(results)} mutants: {len(killed)} killed, {len(equivalent)} equivalent (excluded with a reason), "
               f"{len(survivors)} survivors")
     return 0 if not survivors else 1

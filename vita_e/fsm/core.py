@@ -14,11 +14,12 @@ output is parsed as it streams in; a decision is queued as soon as it is known
 
 from __future__ import annotations
 
+import functools
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from transitions import EventData
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.machines import attach_machines
@@ -30,6 +31,9 @@ from vita_e.policy.control_language import (
     OutputFinished,
     SpeechComplete,
 )
+
+
+INTERNAL_ERROR = "internal: "  # prefix of FaultRecorded reasons for failed triggers
 
 
 class Id(int):
@@ -206,7 +210,7 @@ class Core:
         for name in ev.MODELS:
             slot = _Slot(self, name)
             attach_machines(slot, self.spec, active=(name == initial_active),
-                            on_exception=self._on_exception)
+                            on_exception=functools.partial(self._on_exception, name))
             self.slots[name] = slot
         self._parsers: dict[Id, tuple[str, ControlLanguageParser]] = {}
         self._decisions: dict[Id, dict[str, Any]] = {}  # parsed but not yet applied
@@ -220,6 +224,7 @@ class Core:
         self._estop_latched = False
         self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
         self._reactions = self._index_reactions(self.spec.reactions)
+        self._triggers = frozenset(self.spec.model_triggers) | frozenset(self.spec.role_triggers)
         self._priority = {p: i for i, p in enumerate(self.spec.priorities)}
         cl = self.spec.control_language
         self._token_map = cl.token_map()
@@ -294,19 +299,35 @@ class Core:
             "pending": len(self._pending),
         }
 
+    def view_of_snapshot(self, snap: tuple[Any, ...]) -> dict[str, Any]:
+        """:meth:`view` of a snapshot, without restoring it."""
+        slots = snap[0]
+        return {
+            "states": {v[0]: v[1] for v in slots},
+            "roles": {v[0]: v[2] for v in slots},
+            "modes": {v[0]: self._mode[v[1]] for v in slots},
+            "robot": snap[7],
+            "stream": snap[5],
+            "halt_latched": snap[10],
+            "estop_latched": snap[11],
+            "pending": len(snap[1]),
+        }
+
     # -------------------------------------------------------- snapshotting --
     def snapshot(self) -> tuple[Any, ...]:
         """The whole state as a hashable tuple (for the exhaustive checker)."""
+        # Active first, each with its name: no order in a snapshot depends on a model's name,
+        # so exchanging the names I and II in it gives the snapshot of the mirrored state.
         slots = tuple(
-            (s.state, s.role, s.turn, s.uid, s.age if s.state == "thinking" else 0, s.speech_turn, s.epoch,
-             s.instruction, s.chunk_wait if s.state == "acting" else None)
-            for s in self.slots.values()
+            (s.name, s.state, s.role, s.turn, s.uid, s.age if s.state == "thinking" else 0, s.speech_turn,
+             s.epoch, s.instruction, s.chunk_wait if s.state == "acting" else None)
+            for s in self._by_role()
         )
         pending = tuple((rank, p.kind, p.model, tuple(sorted(p.data.items())))
                         for rank, p in enumerate(sorted(self._pending, key=lambda p: p.seq), 1))
         decisions = tuple(sorted((t, tuple(sorted(d.items()))) for t, d in self._decisions.items()))
         speech = tuple(sorted(self._speech_text.items()))
-        parsers = tuple(sorted((t, m, p.pristine) for t, (m, p) in self._parsers.items()))
+        parsers = tuple(sorted((t, p.pristine, m) for t, (m, p) in self._parsers.items()))
         return (slots, pending, decisions, speech, parsers, self._stream, self._stream_owner, self._robot,
                 self._last_chunk, self._retraction, self._halt_latched, self._estop_latched)
 
@@ -314,16 +335,17 @@ class Core:
         """Set the state from :meth:`snapshot` output. Live parsers are not restorable."""
         (slots, pending, decisions, speech, parsers, self._stream, self._stream_owner, self._robot,
          self._last_chunk, self._retraction, self._halt_latched, self._estop_latched) = snap
-        if any(not pristine for _, _, pristine in parsers):
+        if any(not pristine for _, pristine, _ in parsers):
             raise ValueError("cannot restore a core with a partly parsed model output")
-        for s, values in zip(self.slots.values(), slots, strict=True):
-            (s.state, s.role, s.turn, s.uid, s.age, s.speech_turn, s.epoch, s.instruction,
+        for values in slots:
+            s = self.slots[values[0]]
+            (_, s.state, s.role, s.turn, s.uid, s.age, s.speech_turn, s.epoch, s.instruction,
              s.chunk_wait) = values
         self._pending = [_Pending(seq, kind, model, dict(data)) for seq, kind, model, data in pending]
         self._seq = max((p.seq for p in self._pending), default=0)
         self._decisions = {t: dict(d) for t, d in decisions}
         self._speech_text = dict(speech)
-        self._parsers = {t: (m, self._new_parser()) for t, m, _ in parsers}
+        self._parsers = {t: (m, self._new_parser()) for t, _, m in parsers}
         self._ids = next_id
 
     # ------------------------------------------------------------ internals --
@@ -344,11 +366,12 @@ class Core:
         self._seq += 1
         self._pending.append(_Pending(self._seq, kind, model, data))
 
-    def _on_exception(self, event_data: EventData) -> None:
-        """A callback raised inside a machine: record it, keep every other queued item."""
-        model = event_data.model
-        name = getattr(model, "name", None)
-        self._errors.append((str(name), event_data.error))  # type: ignore[arg-type]
+    def _on_exception(self, name: str, *args: Any, **kwargs: Any) -> None:
+        """A trigger failed inside a machine (a callback raised, or the trigger is not
+        allowed in the model's state). `transitions` calls this from its except block;
+        we record it and keep every other queued item (a queued HALT is never lost)."""
+        error = sys.exc_info()[1]
+        self._errors.append((name, error if error is not None else RuntimeError("unknown")))
 
     def _current_task(self) -> str | None:
         for s in self._by_role():
@@ -364,7 +387,7 @@ class Core:
         slot.speech_turn = None
         if not text:
             if slot.state == "speaking" and not slot.owns_speech():
-                slot.release()  # nothing to say: the turn is over at once
+                self._fire(slot, "release")  # nothing to say: the turn is over at once
             return
         if self._stream is not None:  # one voice at a time
             self._emit(ev.StopSpeech(self._stream))
@@ -437,13 +460,15 @@ class Core:
             self._drain_errors()
 
     def _drain_errors(self) -> None:
-        """Callbacks that raised become faults of their model, applied at once."""
-        while self._errors:
-            name, error = self._errors.pop(0)
-            self._emit(ev.FaultRecorded(name if name in self.slots else None,  # type: ignore[arg-type]
-                                        f"callback raised {type(error).__name__}: {error}"))
-            if name in self.slots:
-                self._apply(_Pending(0, "fault", name, {"reason": "callback raised"}))
+        """A failed trigger becomes a fault of its model, applied at once (once: errors
+        while handling that fault are only recorded)."""
+        first_round, self._errors = self._errors, []
+        for name, error in first_round:
+            self._emit(ev.FaultRecorded(name, f"{INTERNAL_ERROR}{type(error).__name__}: {error}"))
+            self._apply(_Pending(0, "fault", name, {"reason": "internal error"}))
+        for name, error in self._errors:
+            self._emit(ev.FaultRecorded(name, f"{INTERNAL_ERROR}{type(error).__name__}: {error}"))
+        self._errors = []
 
     def _rank(self, item: _Pending) -> int:
         reaction = self._match(item)
@@ -516,11 +541,19 @@ class Core:
         if not any(s.speech_turn == turn for s in self.slots.values()):
             self._speech_text.pop(turn, None)  # type: ignore[arg-type]
 
+    def _fire(self, slot: _Slot, trigger: str) -> None:
+        """Fire a machine trigger by name; one the spec does not define is an internal error."""
+        method = getattr(slot, trigger, None) if trigger in self._triggers else None
+        if method is None:
+            self._errors.append((slot.name, LookupError(f"no trigger {trigger!r} in the spec")))
+            return
+        method()
+
     def _effect(self, effect: str, ctx: _Ctx) -> None:
         target, _, name = effect.partition(".")
         if target in ("self", "other"):
             slot = ctx.slot if target == "self" else self._other(ctx.slot)
-            getattr(slot, name)()
+            self._fire(slot, name)
             return
         handler = _GLOBAL_EFFECTS[effect]
         handler(self, ctx)
@@ -564,7 +597,7 @@ class Core:
         for slot in self._by_role():
             slot.speech_turn = None
             if slot.state == "speaking":
-                slot.release()
+                self._fire(slot, "release")
 
     def _fx_speech_finished(self, ctx: _Ctx) -> None:
         self._stream = None
@@ -574,7 +607,7 @@ class Core:
         uid = ctx.data.get("uid")
         for slot in self._by_role():
             if slot.state == "thinking" and slot.uid is not None and uid is not None and slot.uid < uid:
-                slot.supersede()
+                self._fire(slot, "supersede")
 
     def _record(self, outcome: str, ctx: _Ctx) -> None:
         if outcome == "fault":

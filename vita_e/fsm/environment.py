@@ -16,7 +16,9 @@ Bounds (stated, so the exhaustive result says what it covers):
 * each outstanding chunk request is answered by a chunk or by ``[END]`` (the
   progress check of the same loop iteration);
 * at most ``events_per_tick`` events arrive between two ticks, at most one of
-  them an utterance.
+  them an utterance; after the first, only events that can contend with it for
+  the same tick (``contending``: a controller output, a fault, the e-stop) --
+  that is what the spec's priorities decide.
 """
 
 from __future__ import annotations
@@ -42,12 +44,36 @@ OUTPUT_CHOICES: tuple[str, ...] = (
 MALFORMED_CHOICES: tuple[str, ...] = ("garbled output", "[ACT] Okay.")
 
 
+def representative_outputs(spec: Any, choices: tuple[str, ...] = OUTPUT_CHOICES) -> tuple[str, ...]:
+    """One output per class of decisions the spec treats alike.
+
+    Two decisions are alike when every reaction lists both or neither; the core
+    then handles them identically, so exploring one of them is enough.
+    """
+    from vita_e.policy.control_language import parse
+
+    seen: set[frozenset[str]] = set()
+    out = []
+    for text in choices:
+        decision = parse(text, spec.control_language.token_map()).decision
+        kinds = {f"decision.{decision}"}
+        if decision == "act":
+            out.append(text)  # [ACT] also depends on its instruction
+            continue
+        signature = frozenset(r.id for r in spec.reactions if kinds & set(r.event))
+        if signature not in seen:
+            seen.add(signature)
+            out.append(text)
+    return tuple(out)
+
+
 @dataclass(frozen=True, slots=True)
 class EnvBounds:
     late_outputs: int = 2
-    events_per_tick: int = 2
+    events_per_tick: int = 1
+    contending: tuple[type, ...] = (ev.ModelOutput, ev.Fault, ev.EStop)
     faults: bool = True
-    outputs: tuple[str, ...] = OUTPUT_CHOICES
+    outputs: tuple[str, ...] | None = None  # None: representative_outputs(spec)
 
 
 def _delivered(items: tuple[Any, ...], model: str, epoch: int, index: int | None) -> tuple[Any, ...]:
@@ -64,7 +90,7 @@ def _push(items: tuple[Any, ...], item: Any, model: str, keep: int) -> tuple[Any
     mine = [x for x in items if x[0] == model]
     others = [x for x in items if x[0] != model]
     mine = [*mine, item][-keep:]
-    return tuple(sorted(others + mine))
+    return tuple(sorted(others + mine, key=lambda x: x[1:]))  # by id, never by model name
 
 
 @dataclass(frozen=True, slots=True)
@@ -121,6 +147,12 @@ class World:
         yield ev.Tick()
         if self.since_tick >= bounds.events_per_tick:
             return
+        if self.since_tick:
+            yield from (e for e in self._enabled(view, new_uid, bounds) if isinstance(e, bounds.contending))
+            return
+        yield from self._enabled(view, new_uid, bounds)
+
+    def _enabled(self, view: dict[str, Any], new_uid: int, bounds: EnvBounds) -> Iterator[Any]:
         if not self.heard:
             yield ev.Utterance(new_uid, "user")
         for model, turn in self.outs:

@@ -12,7 +12,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import logging
+
 from transitions import EventData, Machine
+
+# Both machines bind the helper methods `trigger`/`may_trigger` on the same model object;
+# `transitions` warns that the second binding is skipped, which is what we want.
+logging.getLogger("transitions.core").setLevel(logging.ERROR)
 
 from vita_e.fsm.spec import Spec
 

@@ -8,6 +8,7 @@ only events, commands and the state view.
 from __future__ import annotations
 
 import ast
+import itertools
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -16,6 +17,8 @@ from vita_e.fsm import events as ev
 from vita_e.fsm.atoms import (
     ALL,
     ATOMS,
+    CMD_ATOMS,
+    VIEW_ATOMS,
     DISTURBING,
     RESPONSES,
     SPEAKING_OUTCOMES,
@@ -36,6 +39,52 @@ class Violation:
     statement: str
     step: int
     detail: str
+
+
+@dataclass(frozen=True, slots=True)
+class _Always:
+    """An always-invariant and where it needs evaluating."""
+
+    inv: Invariant
+    pred: Callable[[Position], bool]
+    classes: tuple[type, ...] | None  # None: at every position
+    end_only: bool  # depends on the view only: once, at the end of the step
+
+
+def _plan(inv: Invariant) -> _Always:
+    """Find the positions where ``inv.holds`` can be false, from the atoms it uses."""
+    assert inv.holds is not None
+    pred = compile_formula(inv.holds)
+    names = sorted({n.id for n in ast.walk(ast.parse(inv.holds, mode="eval")) if isinstance(n, ast.Name)})
+    if all(n in VIEW_ATOMS for n in names):
+        return _Always(inv, pred, None, True)
+    cmd = [n for n in names if n in CMD_ATOMS]
+    free = [n for n in names if n not in CMD_ATOMS]
+    # with every command atom at its default, can the formula be false for some state?
+    can_fail = False
+    for bits in itertools.product((False, True), repeat=len(free)):
+        env = dict(zip(free, bits, strict=True)) | {n: CMD_ATOMS[n][1] for n in cmd}
+        if not _eval_bool(inv.holds, env):
+            can_fail = True
+            break
+    if can_fail or not cmd:
+        return _Always(inv, pred, None, False)
+    classes = tuple(dict.fromkeys(c for n in cmd for c in CMD_ATOMS[n][0]))
+    return _Always(inv, pred, classes, False)
+
+
+def _eval_bool(expr: str, env: dict[str, bool]) -> bool:
+    def ev_(node: ast.AST) -> bool:
+        if isinstance(node, ast.Name):
+            return env[node.id]
+        if isinstance(node, ast.UnaryOp):
+            return not ev_(node.operand)
+        if isinstance(node, ast.BoolOp):
+            vals = [ev_(v) for v in node.values]
+            return all(vals) if isinstance(node.op, ast.And) else any(vals)
+        raise ValueError(type(node).__name__)
+
+    return ev_(ast.parse(expr, mode="eval").body)
 
 
 def compile_formula(expr: str) -> Callable[[Position], bool]:
@@ -63,10 +112,7 @@ class Monitor:
 
     def __init__(self, spec: Spec) -> None:
         self.spec = spec
-        self._always: list[tuple[Invariant, Callable[[Position], bool]]] = [
-            (inv, compile_formula(inv.holds)) for inv in spec.invariants
-            if inv.kind == "always" and inv.holds
-        ]
+        self._always = [_plan(inv) for inv in spec.invariants if inv.kind == "always" and inv.holds]
         self._bounded = [inv for inv in spec.invariants if inv.kind == "bounded_response"]
         self.leads_to = [inv for inv in spec.invariants if inv.kind == "leads_to"]
         self.t = Tracked()
@@ -83,23 +129,30 @@ class Monitor:
         """Judge one step: the event, the commands it caused (in order), the view after it."""
         self.steps += 1
         commands = list(commands)
-        playing_before = frozenset(self.t.playing)
+        before = (frozenset(self.t.playing), frozenset(self.t.live_turns), frozenset(self.t.alive_epoch.values()))
         decisions = self._observe_event(event)
         violations: list[Violation] = []
         seg = Segment(moving_at_start=self._moving())
         for cmd in [*commands, None]:
             if isinstance(cmd, ev.Applied):
                 seg = Segment(cmd.pattern, self._moving())
-            pos = Position(event, cmd, view, self.t, seg)
-            for inv, pred in self._always:
-                if not pred(pos):
-                    violations.append(Violation(inv.id, inv.statement, self.steps,
+            pos = None
+            for plan in self._always:
+                if plan.end_only:
+                    if cmd is not None:
+                        continue
+                elif plan.classes is not None and not isinstance(cmd, plan.classes):
+                    continue
+                if pos is None:
+                    pos = Position(event, cmd, view, self.t, seg)
+                if not plan.pred(pos):
+                    violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
                                                 f"at {_describe(cmd)} after {_describe(event)}"))
             if cmd is not None:
                 if isinstance(cmd, DISTURBING):
                     seg.disturbed = True
                 self._observe_command(cmd)
-        violations.extend(self._bounded_step(event, commands, view, playing_before, decisions))
+        violations.extend(self._bounded_step(event, commands, view, before, decisions))
         # one violation per invariant per step is enough
         seen: set[str] = set()
         return [v for v in violations if not (v.invariant in seen or seen.add(v.invariant))]
@@ -112,35 +165,32 @@ class Monitor:
         t = self.t
         return (tuple(sorted(t.live_turns.items())), tuple(sorted(t.dead_turns)),
                 tuple(sorted(t.turn_uid.items())), t.latest_uid,
-                tuple(sorted(t.used_streams)), tuple(sorted(t.playing)), tuple(sorted(t.alive_epoch.items())),
-                t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open,
-                tuple((k, tuple(sorted(v.items(), key=repr))) for k, v in sorted(self.obligations.items())))
+                tuple(sorted(t.used_streams)), tuple(sorted(t.playing)),
+                tuple(sorted(t.alive_epoch.items(), key=lambda kv: kv[1])),
+                t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open, tuple(sorted(t.closed_turns)),
+                tuple(tuple(sorted(self.obligations[inv.id].items(), key=_obligation_order))
+                      for inv in self._bounded))
 
     def restore(self, snap: tuple[Any, ...]) -> None:
-        (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, obl) = snap
+        (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, closed, obl) = snap
         self.t = Tracked(dict(live), set(dead), dict(turn_uid), latest, set(used), set(playing), dict(alive),
-                         hl, el, ers, ro)
-        self.obligations = {k: dict(v) for k, v in obl}
+                         hl, el, ers, ro, set(closed))
+        self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obl, strict=True)}
         self._parsers = {}
 
-    @staticmethod
-    def swapped(snap: tuple[Any, ...], swap: Callable[[Any], Any]) -> tuple[Any, ...]:
-        """The snapshot with the two model names exchanged (symmetry reduction)."""
-        out = swap(snap)
-        return (*out[:6], tuple(sorted(out[6])), *out[7:])
-
-    def forget_ids_except(self, keep: set[tuple[type, int]]) -> None:
+    def forget_ids_except(self, keep: set[tuple[str, int]]) -> None:
         """Drop remembered dead ids that can no longer occur (exhaustive checker only).
 
-        ``keep`` holds (id kind, value) pairs of every id still present elsewhere.
+        ``keep`` holds (id kind tag, value) pairs of every id still present elsewhere.
         """
         def kept(i: Any) -> bool:
-            return (type(i), int(i)) in keep
+            return (i.tag, int(i)) in keep
 
-        uids = [i for k, i in keep if k is type(self.t.latest_uid)]
+        uids = [v for tag, v in keep if tag == "U"]
         if self.t.latest_uid and all(self.t.latest_uid < u for u in uids):
             self.t.latest_uid = 0  # older than every utterance that can still speak: compares like 0
         self.t.dead_turns = {i for i in self.t.dead_turns if kept(i)}
+        self.t.closed_turns = {i for i in self.t.closed_turns if kept(i)}
         self.t.used_streams = {i for i in self.t.used_streams if kept(i)}
         self.t.turn_uid = {k: v for k, v in self.t.turn_uid.items() if kept(k)}
 
@@ -162,7 +212,7 @@ class Monitor:
             if t.estop_latch:
                 t.estop_reset_seen = True
         elif isinstance(event, ev.ModelOutput) and event.turn in t.live_turns \
-                and t.live_turns[event.turn][0] == event.model:
+                and t.live_turns[event.turn][0] == event.model and event.turn not in t.closed_turns:
             parser = self._parsers.get(event.turn)
             if parser is None:
                 parser = self._parsers[event.turn] = ControlLanguageParser(**self._parser_args)
@@ -170,6 +220,7 @@ class Monitor:
             if event.final:
                 items += parser.finish()
                 self._parsers.pop(event.turn, None)
+                t.closed_turns.add(event.turn)  # output after the end of the stream means nothing
             for item in items:
                 if isinstance(item, DecisionKnown) and item.decision != "act":
                     decisions.append((event.turn, item.decision))
@@ -214,12 +265,12 @@ class Monitor:
         elif isinstance(cmd, ev.StopSpeech):
             t.playing.discard(cmd.stream)
 
-    def _bounded_step(self, event: Any, commands: list[Any], view: dict[str, Any], playing_before: frozenset[int],
+    def _bounded_step(self, event: Any, commands: list[Any], view: dict[str, Any], before: tuple[frozenset[int], ...],
                       decisions: list[tuple[int, str]]) -> list[Violation]:
         if not self._bounded:
             return []
-        facts = StepFacts(event, commands, view, playing_before, self.t, decisions,
-                          self.spec.timing.stop_category.estop)
+        facts = StepFacts(event, commands, view, self.t, decisions, self.spec.timing.stop_category.estop,
+                          *before)
         out: list[Violation] = []
         is_tick = isinstance(event, ev.Tick)
         for inv in self._bounded:
@@ -232,6 +283,9 @@ class Monitor:
             closed = RESPONSES[inv.response](facts)  # type: ignore[index]
             if closed is ALL:
                 open_.clear()
+            elif callable(getattr(closed, "closes", None)):
+                for key in [k for k in open_ if closed.closes(k)]:
+                    del open_[key]
             else:
                 for key in closed:
                     open_.pop(key, None)
@@ -245,6 +299,16 @@ class Monitor:
                                              f"no response for {key!r} within {inv.within_ticks} tick(s)"))
                         del open_[key]
         return out
+
+
+def _obligation_order(item: tuple[Any, int]) -> tuple[str, int]:
+    """Sort obligation keys by kind and id value: stable under renumbering ids."""
+    key = item[0]
+    if isinstance(key, tuple):
+        return (str(key[0]), int(key[1]))
+    if isinstance(key, int):
+        return (type(key).__name__, int(key))
+    return (str(key), 0)
 
 
 def _describe(x: Any) -> str:

@@ -109,19 +109,17 @@ def load_equivalent(path: Path = EQUIVALENT_PATH) -> dict[str, str]:
 
 
 def run_mutants(data: dict[str, Any], bounds: EnvBounds | None = None,
-                equivalent: dict[str, str] | None = None, only: str | None = None) -> list[MutantResult]:
+                equivalent: dict[str, str] | None = None, only: str | None = None) -> Iterator[MutantResult]:
+    """Check each mutant (stopping at its first violation); yield results as they come."""
     equivalent = equivalent if equivalent is not None else load_equivalent()
-    results = []
     for m in generate(data):
         if only and only not in m.id:
             continue
         try:
             spec = spec_from_data(m.data, f"mutant {m.id}")
         except SpecError as exc:  # the schema itself rejects it: killed statically
-            results.append(MutantResult(m, ["schema"], invalid=str(exc)))
+            yield MutantResult(m, ["schema"], invalid=str(exc))
             continue
         r = check(spec, bounds, stop_at_first=True)
         killed = sorted(k for k, v in r.invariants.items() if v == "violated")
-        results.append(MutantResult(m, killed, equivalent=None if killed else equivalent.get(m.id),
-                                    states=r.states))
-    return results
+        yield MutantResult(m, killed, equivalent=None if killed else equivalent.get(m.id), states=r.states)

@@ -1,0 +1,112 @@
+"""The incremental control-language parser: valid round trips, every malformed case, no exceptions."""
+
+from __future__ import annotations
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from vita_e.policy.control_language import (
+    ControlLanguageParser,
+    DecisionKnown,
+    InstructionComplete,
+    OutputFinished,
+    SpeechComplete,
+    parse,
+    render,
+)
+
+WORDS = st.text(alphabet=st.characters(whitelist_categories=("Ll", "Lu", "Nd"), max_codepoint=0x2FF),
+                min_size=1, max_size=8)
+PHRASE = st.lists(WORDS, min_size=1, max_size=8).map(" ".join)
+
+
+def feed_in_chunks(text: str, cuts: list[int]) -> list[object]:
+    parser = ControlLanguageParser()
+    events: list[object] = []
+    last = 0
+    for cut in sorted(set(c % (len(text) + 1) for c in cuts)):
+        events += parser.feed(text[last:cut])
+        last = cut
+    events += parser.feed(text[last:])
+    events += parser.finish()
+    return events
+
+
+@given(st.sampled_from(["respond", "halt", "end"]), PHRASE, st.lists(st.integers(0, 400), max_size=12))
+def test_round_trip_voice_outputs(decision, speech, cuts):
+    text = render(decision, speech)
+    events = feed_in_chunks(text, cuts)
+    final = events[-1]
+    assert isinstance(final, OutputFinished)
+    assert final.output.decision == decision
+    assert final.output.speech == speech
+    assert final.output.flags == ()
+    assert [e.decision for e in events if isinstance(e, DecisionKnown)] == [decision]
+
+
+@given(PHRASE, PHRASE, st.lists(st.integers(0, 400), max_size=12))
+def test_round_trip_act(speech, instruction, cuts):
+    events = feed_in_chunks(render("act", speech, instruction), cuts)
+    out = events[-1].output
+    assert (out.decision, out.speech, out.instruction, out.flags) == ("act", speech, instruction, ())
+    speech_events = [e for e in events if isinstance(e, SpeechComplete)]
+    inst_events = [e for e in events if isinstance(e, InstructionComplete)]
+    assert [e.text for e in speech_events] == [speech]
+    assert [e.text for e in inst_events] == [instruction]
+    # speech is complete before the instruction, and the decision before both
+    kinds = [type(e).__name__ for e in events]
+    assert kinds.index("DecisionKnown") < kinds.index("SpeechComplete") < kinds.index("InstructionComplete")
+
+
+def test_decision_is_known_as_soon_as_the_token_is_complete():
+    parser = ControlLanguageParser()
+    assert parser.feed("[HA") == []
+    assert parser.feed("LT") == []
+    assert parser.feed("]") == [DecisionKnown("halt")]
+    assert parser.decision == "halt"
+
+
+@given(st.text(max_size=300))
+def test_arbitrary_text_never_raises_and_always_finishes(text):
+    out = parse(text)
+    assert out.decision in {"respond", "act", "halt", "end", "ignore", "malformed"}
+    assert len(out.speech) <= 600
+
+
+@given(st.binary(max_size=200), st.lists(st.integers(0, 300), max_size=10))
+def test_junk_bytes_and_any_chunking_never_raise(data, cuts):
+    events = feed_in_chunks(data.decode("utf-8", errors="replace"), cuts)
+    assert isinstance(events[-1], OutputFinished)
+    assert sum(isinstance(e, OutputFinished) for e in events) == 1
+
+
+def test_malformed_cases_have_defined_results():
+    cases = {
+        "": ("malformed", "", None, ("no_control_token",)),
+        "hello there": ("malformed", "", None, ("no_control_token",)),
+        "[FOO] x": ("malformed", "x", None, ("unknown_token",)),
+        "[INST] pick up": ("malformed", "pick up", None, ("inst_first",)),
+        "[RES] a [INST] b": ("respond", "a", None, ("inst_without_act",)),
+        "[HALT] stop [END] x": ("halt", "stop x", None, ("second_control_token",)),
+        "[ACT] ok": ("act", "ok", None, ("act_without_inst",)),
+        "[ACT] ok [INST]   ": ("act", "ok", None, ("empty_instruction",)),
+        "um [RES] hi": ("respond", "hi", None, ("leading_text",)),
+        "[RES] caf\u0065\u0301 \u200b\x00bar": ("respond", "café bar", None, ()),
+    }
+    for text, expected in cases.items():
+        out = parse(text)
+        assert (out.decision, out.speech, out.instruction, out.flags) == expected, text
+
+
+def test_very_long_output_is_capped():
+    out = parse("[RES] " + "word " * 5000)
+    assert out.decision == "respond"
+    assert len(out.speech) <= 600
+    assert "truncated" in out.flags
+    out = parse("[ACT] ok [INST] " + "x" * 10_000)
+    assert out.instruction is not None and len(out.instruction) <= 200
+
+
+def test_bracket_that_is_not_a_token_is_text():
+    assert parse("[RES] 3 [apples] left").speech == "3 [apples] left"
+    assert parse("[RES] a [b").speech == "a [b"
