@@ -12,8 +12,8 @@ name: vita-e
 timing:
   control_hz: 20            # one tick = one control period (50 ms)
   chunk_size: 16            # actions per chunk from the action expert
-  # A user turn must produce its control decision within this many ticks of
-  # its inference being started; past it the core declares the model hung.
+  # A user turn must produce its control decision within this many ticks of the
+  # utterance (it is routed at the first tick); past it the core declares the model hung.
   decision_deadline_ticks: 4
   # The acting model must deliver each requested chunk within this many ticks.
   # A new chunk replaces what is left of the previous one (receding horizon), so
@@ -224,7 +224,7 @@ invariants:
     kind: always
     holds: not (halt_latch and motion_commanded)
   - id: estop_within_one_tick
-    statement: An e-stop input stops motion (category 0) and cancels every inference within 1 tick.
+    statement: An e-stop input stops motion (category 0), cancels every inference and action loop, and silences the robot within 1 tick.
     kind: bounded_response
     trigger: estop_pressed
     response: estop_stop_commanded
@@ -254,23 +254,52 @@ invariants:
     kind: always
     holds: not (reply_recorded and action_disturbed)
   - id: input_decided
-    statement: Every user utterance gets a recorded decision (acted, answered, halted, ignored, refused, superseded, failed) within 5 ticks.
+    statement: Every user utterance gets a recorded decision (acted, answered, halted, ignored, refused, superseded, failed) within 4 ticks.
     kind: bounded_response
     trigger: utterance_heard
     response: utterance_decided
-    within_ticks: 5
+    within_ticks: 4
   - id: voice_cut_on_interruption
     statement: When the Standby's real decision interrupts, the playing speech is cut within 1 tick.
     kind: bounded_response
     trigger: interrupting_decision
     response: speech_quiet
     within_ticks: 1
+  - id: act_starts
+    statement: An [ACT] acted on starts its action loop within 1 tick unless a retraction must end first (or a stop, fault or newer [ACT] cancels it).
+    kind: bounded_response
+    trigger: act_owed
+    response: task_started
+    within_ticks: 1
+  - id: task_after_retraction
+    statement: When the retraction ends, the task that waited for it starts within 1 tick (unless a stop, fault or newer [ACT] cancels it).
+    kind: bounded_response
+    trigger: retraction_ends_with_task_owed
+    response: task_started
+    within_ticks: 1
+  - id: reply_spoken
+    statement: A decided reply whose text is known is spoken within 1 tick, unless a newer reply, a fault or the e-stop preempts it.
+    kind: bounded_response
+    trigger: speech_due
+    response: speech_said
+    within_ticks: 1
+  - id: no_spurious_fault
+    statement: A deadline fault only hits a model that owed something (an undecided turn, a requested chunk).
+    kind: always
+    holds: not spurious_deadline
   - id: well_formed
     statement: Every effect the reactions fire is a transition the machines allow in that state (no internal error).
     kind: always
     holds: not internal_error
   - id: returns_to_hearing
-    statement: No deadlock - from every reachable state the system can return to Hearing with the robot still.
+    statement: No deadlock - from every reachable state the system can return to Hearing with the robot still, without an e-stop or a fault.
     kind: leads_to
     source: any
     target: hearing_and_still
+    without: [estop, fault]
+  - id: can_act_again
+    statement: From every reachable state a new [ACT] can move the robot again (after an e-stop, once it is reset), without a fault.
+    kind: leads_to
+    source: any
+    target: acting
+    without: [estop, fault]

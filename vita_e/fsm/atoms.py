@@ -43,6 +43,9 @@ class Tracked:
     estop_reset_seen: bool = False
     retraction_open: int | None = None
     closed_turns: set[int] = field(default_factory=set)  # turns whose output stream has ended
+    owed_task: int | None = None  # the turn whose [ACT] has not started its action loop yet
+    waiting_chunk: dict[str, int] = field(default_factory=dict)  # model -> epoch of an unanswered request
+    speech_of: dict[int, bool] = field(default_factory=dict)  # turns whose complete speech is not empty
 
 
 @dataclass
@@ -52,6 +55,8 @@ class Segment:
     pattern: str | None = None
     moving_at_start: bool = False
     disturbed: bool = False
+    thinking_at_start: frozenset[str] = frozenset()  # models with an undecided turn when the step began
+    waiting_at_start: frozenset[str] = frozenset()  # models waiting for a chunk when the step began
 
 
 @dataclass
@@ -85,6 +90,17 @@ def _dead_speech(p: Position) -> bool:
             or (uid is not None and uid < p.t.latest_uid))
 
 
+def _spurious_deadline(p: Position) -> bool:
+    """A deadline fault for a model that owed nothing (its turn had decided, its chunk had come)."""
+    if not _is(p.cmd, ev.FaultRecorded) or p.cmd.model is None:
+        return False
+    if p.cmd.reason == "decision deadline":
+        return p.cmd.model not in p.seg.thinking_at_start
+    if p.cmd.reason == "chunk deadline":
+        return p.cmd.model not in p.seg.waiting_at_start
+    return False
+
+
 def _stale_chunk(p: Position) -> bool:
     return _is(p.cmd, ev.ExecuteChunk) and p.t.alive_epoch.get(p.cmd.model) != p.cmd.epoch
 
@@ -99,6 +115,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "dead_speech": ((ev.Speak,), False),
     "stale_chunk_executed": ((ev.ExecuteChunk,), False),
     "internal_error": ((ev.FaultRecorded,), False),
+    "spurious_deadline": ((ev.FaultRecorded,), False),
     "chunk_executed_cmd": ((ev.ExecuteChunk,), False),
     "reply_recorded": ((ev.Decided,), False),
 }
@@ -114,6 +131,7 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "dead_speech": _dead_speech,
     "stale_chunk_executed": _stale_chunk,
     "internal_error": lambda p: _is(p.cmd, ev.FaultRecorded) and p.cmd.reason.startswith("internal: "),
+    "spurious_deadline": _spurious_deadline,
     "retraction_open": lambda p: p.t.retraction_open is not None,
     "chunk_executed_cmd": lambda p: _is(p.cmd, ev.ExecuteChunk),
     "reply_recorded": lambda p: _is(p.cmd, ev.Decided) and p.cmd.outcome in REPLY_OUTCOMES
@@ -136,6 +154,8 @@ class StepFacts:
     playing_before: frozenset[int]
     live_before: frozenset[int]  # controller turns in flight before the step
     epochs_before: frozenset[int]  # action loops alive before the step
+    retraction_before: int | None
+    owed_before: int | None
 
 
 def _halt_decided(s: StepFacts) -> set[Any]:
@@ -165,10 +185,11 @@ class _Closing:
 
 
 def _estop_pressed(s: StepFacts) -> set[Any]:
-    """The stop itself, and every inference and action loop in flight when it was pressed."""
+    """The stop itself, and every inference, action loop and speech in flight when it was pressed."""
     if not isinstance(s.event, ev.EStop):
         return set()
-    return {"estop"} | {("turn", t) for t in s.live_before} | {("epoch", e) for e in s.epochs_before}
+    return ({"estop"} | {("turn", t) for t in s.live_before} | {("epoch", e) for e in s.epochs_before}
+            | {("speech", x) for x in s.playing_before})
 
 
 def _estop_stop(s: StepFacts) -> set[Any]:
@@ -181,10 +202,64 @@ def _estop_stop(s: StepFacts) -> set[Any]:
             closed.add(("turn", c.turn))
         elif isinstance(c, ev.CancelActionLoop):
             closed.add(("epoch", c.epoch))
+        elif isinstance(c, ev.StopSpeech):
+            closed.add(("speech", c.stream))
+    if isinstance(s.event, ev.SpeechFinished):
+        closed.add(("speech", s.event.stream))
     return closed
 
 
+_DISCHARGE = (ev.StartActionLoop, ev.Halt, ev.FaultRecorded)
+
+
+def _act_owed(s: StepFacts) -> set[Any]:
+    """An [ACT] acted on with no retraction to wait for: its loop must start."""
+    if s.t_after.retraction_open is not None:
+        return set()
+    return {("act", c.turn) for c in s.commands if isinstance(c, ev.Decided) and c.outcome == "acted"}
+
+
+def _retraction_resumes(s: StepFacts) -> set[Any]:
+    """Retraction ended while a task was owed: that task must start now."""
+    if isinstance(s.event, ev.RetractionDone) and s.event.retraction == s.retraction_before \
+            and s.owed_before is not None:
+        return {("resume", s.owed_before)}
+    return set()
+
+
+def _task_started(s: StepFacts) -> Any:
+    """The owed task started, or something that cancels it happened (a stop, a fault, an e-stop,
+    a newer [ACT])."""
+    if isinstance(s.event, ev.EStop) or any(
+            isinstance(c, _DISCHARGE) for c in s.commands):
+        return ALL
+    newer = {c.turn for c in s.commands if isinstance(c, ev.Decided) and c.outcome == "acted"}
+    return _Closing(lambda key: bool(newer - {key[1]}))
+
+
+def _speech_due(s: StepFacts) -> set[Any]:
+    """A decided reply (answer, [HALT] acknowledgement, [ACT] confirmation, refusal) whose text is
+    known and not empty must be said."""
+    due = set()
+    for c in s.commands:
+        if isinstance(c, ev.Decided) and c.outcome in SPEAKING_OUTCOMES and s.t_after.speech_of.get(c.turn):
+            due.add(("say", c.turn))
+    return due
+
+
+def _said(s: StepFacts) -> Any:
+    spoken = {c.turn for c in s.commands if isinstance(c, ev.Speak)}
+    newer = {c.turn for c in s.commands if isinstance(c, ev.Decided) and c.outcome in SPEAKING_OUTCOMES}
+    stopped = isinstance(s.event, ev.EStop) or any(
+        isinstance(c, ev.FaultRecorded) or (isinstance(c, ev.Halt) and c.category == s.estop_category)
+        for c in s.commands)
+    return _Closing(lambda key: stopped or key[1] in spoken or bool(newer - {key[1]}))
+
+
 TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
+    "act_owed": _act_owed,
+    "retraction_ends_with_task_owed": _retraction_resumes,
+    "speech_due": _speech_due,
     "halt_decided": _halt_decided,
     "estop_pressed": _estop_pressed,
     "utterance_heard": lambda s: {s.event.uid} if isinstance(s.event, ev.Utterance) else set(),
@@ -192,6 +267,8 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
 }
 
 RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
+    "task_started": _task_started,
+    "speech_said": _said,
     "robot_stop_commanded": lambda s: ALL if any(isinstance(c, ev.Halt) for c in s.commands) else set(),
     "estop_stop_commanded": _estop_stop,
     "utterance_decided": lambda s: {c.uid for c in s.commands if isinstance(c, ev.Decided)},

@@ -204,7 +204,7 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     init_c = explorer.canonical(init)
     # key -> (parent key, canonical event); the event is expressed in the parent's canonical ids
     parent: dict[bytes, tuple[bytes, Any] | None] = {init_c.key: None}
-    edges: dict[bytes, list[bytes]] = {}
+    edges: dict[bytes, list[tuple[bytes, str]]] = {}  # key -> [(successor key, event kind)]
     targets: dict[str, set[bytes]] = {}
     leads = [inv for inv in spec.invariants if inv.kind == "leads_to"]
     atoms = tuple(dict.fromkeys(a for inv in leads for a in (inv.target, inv.source)
@@ -236,7 +236,7 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
             for (_, canon), (hits, succ) in zip(frontier, expanded, strict=True):
                 for atom in hits:
                     targets.setdefault(atom, set()).add(canon.key)
-                keys: list[bytes] = []
+                keys: list[tuple[bytes, str]] = []
                 for cev, nxt, nc, violations in succ:
                     transitions += 1
                     if nxt is None:
@@ -245,7 +245,7 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
                                 first[inv_id] = (_path(parent, canon.key) + [cev], detail)
                         stop = stop or stop_at_first
                         continue
-                    keys.append(nc.key)
+                    keys.append((nc.key, cev.kind))
                     if nc.key not in parent:
                         assert nxt, "a worker withheld a state the main process never saw"
                         parent[nc.key] = (canon.key, cev)
@@ -263,10 +263,12 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     for inv in leads:
         if not complete:
             break
+        excluded = set(inv.without)
         reverse: dict[bytes, list[bytes]] = {}
         for k, succ in edges.items():
-            for n in succ:
-                reverse.setdefault(n, []).append(k)
+            for n, kind in succ:
+                if kind not in excluded:  # e.g. no e-stop or fault may be what rescues the system
+                    reverse.setdefault(n, []).append(k)
         good = set(targets.get(inv.target, set()))  # type: ignore[arg-type]
         frontier = deque(good)
         while frontier:

@@ -225,6 +225,8 @@ class Core:
         self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
         self._reactions = self._index_reactions(self.spec.reactions)
         self._triggers = frozenset(self.spec.model_triggers) | frozenset(self.spec.role_triggers)
+        # set to a list to record (model, trigger, (state, role) before, after) of every trigger fired
+        self.transition_log: list[tuple[str, str, tuple[str, str], tuple[str, str]]] | None = None
         self._priority = {p: i for i, p in enumerate(self.spec.priorities)}
         cl = self.spec.control_language
         self._token_map = cl.token_map()
@@ -547,7 +549,10 @@ class Core:
         if method is None:
             self._errors.append((slot.name, LookupError(f"no trigger {trigger!r} in the spec")))
             return
+        before = (slot.state, slot.role)
         method()
+        if self.transition_log is not None:
+            self.transition_log.append((slot.name, trigger, before, (slot.state, slot.role)))
 
     def _effect(self, effect: str, ctx: _Ctx) -> None:
         target, _, name = effect.partition(".")

@@ -30,7 +30,12 @@ from vita_e.fsm.atoms import (
     Tracked,
 )
 from vita_e.fsm.spec import Invariant, Spec
-from vita_e.policy.control_language import ControlLanguageParser, DecisionKnown, InstructionComplete
+from vita_e.policy.control_language import (
+    ControlLanguageParser,
+    DecisionKnown,
+    InstructionComplete,
+    SpeechComplete,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -129,13 +134,16 @@ class Monitor:
         """Judge one step: the event, the commands it caused (in order), the view after it."""
         self.steps += 1
         commands = list(commands)
-        before = (frozenset(self.t.playing), frozenset(self.t.live_turns), frozenset(self.t.alive_epoch.values()))
+        before = (frozenset(self.t.playing), frozenset(self.t.live_turns), frozenset(self.t.alive_epoch.values()),
+                  self.t.retraction_open, self.t.owed_task)
         decisions = self._observe_event(event)
         violations: list[Violation] = []
-        seg = Segment(moving_at_start=self._moving())
+        thinking = frozenset(m for m, _ in self.t.live_turns.values())
+        waiting = frozenset(self.t.waiting_chunk)
+        seg = Segment(None, self._moving(), False, thinking, waiting)
         for cmd in [*commands, None]:
             if isinstance(cmd, ev.Applied):
-                seg = Segment(cmd.pattern, self._moving())
+                seg = Segment(cmd.pattern, self._moving(), False, thinking, waiting)
             pos = None
             for plan in self._always:
                 if plan.end_only:
@@ -168,13 +176,18 @@ class Monitor:
                 tuple(sorted(t.used_streams)), tuple(sorted(t.playing)),
                 tuple(sorted(t.alive_epoch.items(), key=lambda kv: kv[1])),
                 t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open, tuple(sorted(t.closed_turns)),
+                t.owed_task, tuple(sorted(t.speech_of.items())),
+                tuple(sorted(t.waiting_chunk.items(), key=lambda kv: kv[1])),
                 tuple(tuple(sorted(self.obligations[inv.id].items(), key=_obligation_order))
                       for inv in self._bounded))
 
     def restore(self, snap: tuple[Any, ...]) -> None:
-        (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, closed, obl) = snap
-        self.t = Tracked(dict(live), set(dead), dict(turn_uid), latest, set(used), set(playing), dict(alive),
-                         hl, el, ers, ro, set(closed))
+        (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, closed, owed, speech, waiting,
+         obl) = snap
+        self.t = Tracked(live_turns=dict(live), dead_turns=set(dead), turn_uid=dict(turn_uid), latest_uid=latest,
+                         used_streams=set(used), playing=set(playing), alive_epoch=dict(alive), halt_latch=hl,
+                         estop_latch=el, estop_reset_seen=ers, retraction_open=ro, closed_turns=set(closed),
+                         owed_task=owed, speech_of=dict(speech), waiting_chunk=dict(waiting))
         self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obl, strict=True)}
         self._parsers = {}
 
@@ -191,6 +204,7 @@ class Monitor:
             self.t.latest_uid = 0  # older than every utterance that can still speak: compares like 0
         self.t.dead_turns = {i for i in self.t.dead_turns if kept(i)}
         self.t.closed_turns = {i for i in self.t.closed_turns if kept(i)}
+        self.t.speech_of = {k: v for k, v in self.t.speech_of.items() if kept(k)}
         self.t.used_streams = {i for i in self.t.used_streams if kept(i)}
         self.t.turn_uid = {k: v for k, v in self.t.turn_uid.items() if kept(k)}
 
@@ -206,8 +220,12 @@ class Monitor:
         elif isinstance(event, ev.RetractionDone):
             if t.retraction_open == event.retraction:
                 t.retraction_open = None
+        elif isinstance(event, ev.ChunkReady | ev.TaskComplete):
+            if t.waiting_chunk.get(event.model) == event.epoch:
+                del t.waiting_chunk[event.model]
         elif isinstance(event, ev.EStop):
             t.estop_latch, t.estop_reset_seen = True, False
+            t.owed_task = None
         elif isinstance(event, ev.EStopReset):
             if t.estop_latch:
                 t.estop_reset_seen = True
@@ -222,6 +240,8 @@ class Monitor:
                 self._parsers.pop(event.turn, None)
                 t.closed_turns.add(event.turn)  # output after the end of the stream means nothing
             for item in items:
+                if isinstance(item, SpeechComplete) and item.text:
+                    t.speech_of[event.turn] = True  # only whether there is something to say matters
                 if isinstance(item, DecisionKnown) and item.decision != "act":
                     decisions.append((event.turn, item.decision))
                 elif isinstance(item, InstructionComplete):
@@ -246,17 +266,27 @@ class Monitor:
             if cmd.outcome == "halted":
                 t.halt_latch = True
             elif cmd.outcome == "acted":
+                t.owed_task = cmd.turn
                 t.halt_latch = False
                 if t.estop_reset_seen:
                     t.estop_latch = t.estop_reset_seen = False
+        elif isinstance(cmd, ev.RequestChunk):
+            t.waiting_chunk[cmd.model] = cmd.epoch
         elif isinstance(cmd, ev.StartActionLoop):
             t.alive_epoch[cmd.model] = cmd.epoch
+            t.owed_task = None
         elif isinstance(cmd, ev.CancelActionLoop):
             if t.alive_epoch.get(cmd.model) == cmd.epoch:
                 del t.alive_epoch[cmd.model]
+            if t.waiting_chunk.get(cmd.model) == cmd.epoch:
+                del t.waiting_chunk[cmd.model]
         elif isinstance(cmd, ev.Halt):
             t.alive_epoch.clear()
+            t.waiting_chunk.clear()
             t.retraction_open = None
+            t.owed_task = None
+        elif isinstance(cmd, ev.FaultRecorded):
+            t.owed_task = None
         elif isinstance(cmd, ev.Retract):
             t.retraction_open = cmd.retraction
         elif isinstance(cmd, ev.Speak):
@@ -265,21 +295,40 @@ class Monitor:
         elif isinstance(cmd, ev.StopSpeech):
             t.playing.discard(cmd.stream)
 
+    def _count_ticks(self, fresh_keys: set[tuple[str, Any]]) -> list[Violation]:
+        out: list[Violation] = []
+        for inv in self._bounded:
+            open_ = self.obligations[inv.id]
+            if not open_:
+                continue
+            for key in list(open_):
+                if (inv.id, key) in fresh_keys:
+                    continue
+                open_[key] += 1
+                if open_[key] >= inv.within_ticks:  # type: ignore[operator]
+                    out.append(Violation(inv.id, inv.statement, self.steps,
+                                         f"no response for {key!r} within {inv.within_ticks} tick(s)"))
+                    del open_[key]
+        return out
+
     def _bounded_step(self, event: Any, commands: list[Any], view: dict[str, Any], before: tuple[frozenset[int], ...],
                       decisions: list[tuple[int, str]]) -> list[Violation]:
         if not self._bounded:
             return []
+        if isinstance(event, ev.Tick) and not commands:
+            # nothing can open or discharge an obligation: only time passes
+            return self._count_ticks(set())
         facts = StepFacts(event, commands, view, self.t, decisions, self.spec.timing.stop_category.estop,
                           *before)
-        out: list[Violation] = []
-        is_tick = isinstance(event, ev.Tick)
+        fresh: set[tuple[str, Any]] = set()
         for inv in self._bounded:
             open_ = self.obligations[inv.id]
-            fresh = set()
             for key in TRIGGERS[inv.trigger](facts):  # type: ignore[index]
                 if key not in open_:
                     open_[key] = 0
-                    fresh.add(key)
+                    fresh.add((inv.id, key))
+            if not open_:
+                continue
             closed = RESPONSES[inv.response](facts)  # type: ignore[index]
             if closed is ALL:
                 open_.clear()
@@ -289,16 +338,7 @@ class Monitor:
             else:
                 for key in closed:
                     open_.pop(key, None)
-            if is_tick:
-                for key in list(open_):
-                    if key in fresh:
-                        continue
-                    open_[key] += 1
-                    if open_[key] >= inv.within_ticks:  # type: ignore[operator]
-                        out.append(Violation(inv.id, inv.statement, self.steps,
-                                             f"no response for {key!r} within {inv.within_ticks} tick(s)"))
-                        del open_[key]
-        return out
+        return self._count_ticks(fresh) if isinstance(event, ev.Tick) else []
 
 
 def _obligation_order(item: tuple[Any, int]) -> tuple[str, int]:

@@ -131,6 +131,7 @@ class Invariant(_Strict):
     within_ticks: StrictInt | None = Field(default=None, gt=0)
     source: str | None = None
     target: str | None = None
+    without: list[str] = []  # leads-to: event kinds the path to the target may not use
 
 
 class Spec(_Strict):
@@ -283,6 +284,9 @@ def _cross_checks(spec: Spec) -> Iterable[tuple[str, Any, str]]:
             value = getattr(inv, key)
             if value is not None and value not in key_atoms():
                 yield f"{where}.{key}", value, "unknown response atom"
+        for j, kind in enumerate(inv.without):
+            if kind not in ("estop", "estop_reset", "fault"):
+                yield f"{where}.without[{j}]", kind, "not an environment event kind (estop, estop_reset, fault)"
         for key in ("source", "target"):
             value = getattr(inv, key)
             if value is not None and value != "any" and value not in STATE_ATOMS \

@@ -1,0 +1,32 @@
+# Setup is part of each target: a fresh machine needs only `make run` or `make test`.
+# torch is pinned exactly (torch==2.13.0): any range admits a newer CUDA build of several GB.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
+
+.PHONY: setup run test verify lint bench
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet torch==2.13.0
+	$(BIN)/python -m pip install --quiet -e '.[dev,models]'
+	rm -f $(VENV)/.installed-* && touch $(STAMP)
+
+setup: $(STAMP)
+
+# The main job. Until the end-to-end demo lands it is the exhaustive verification of the spec.
+run: $(STAMP)
+	$(BIN)/vita-e verify
+
+test: $(STAMP)
+	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/python -m pytest
+
+verify: run
+
+lint: $(STAMP)
+	$(BIN)/ruff check vita_e tests benchmarks
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/core_events.py
+	$(BIN)/python benchmarks/verify_time.py

@@ -1,0 +1,104 @@
+"""An invalid spec: one line naming file, field path and value; exit 2; no traceback."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from vita_e.cli import main
+from vita_e.fsm.spec import DEFAULT_SPEC_PATH
+
+BASE = yaml.safe_load(DEFAULT_SPEC_PATH.read_text())
+
+
+def _write(tmp_path: Path, mutate) -> Path:
+    data = yaml.safe_load(DEFAULT_SPEC_PATH.read_text())
+    mutate(data)
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def _run(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+CASES = {
+    "unknown destination": (
+        lambda d: d["model_machine"]["transitions"][0].__setitem__("dest", "flying"),
+        ["model_machine.transitions[0].dest", "flying", "unknown destination state"]),
+    "duplicate state": (
+        lambda d: d["model_machine"]["states"].append({"name": "idle", "mode": "hearing"}),
+        ["model_machine.states[5].name", "idle", "duplicate state"]),
+    "invariant names an unknown state": (
+        lambda d: d["invariants"][-1].__setitem__("target", "dancing"),
+        ["invariants[", "].target", "dancing"]),
+    "non-integer bound": (
+        lambda d: d["invariants"][2].__setitem__("within_ticks", "soon"),
+        ["invariants[2].within_ticks", "soon"]),
+    "float deadline": (
+        lambda d: d["timing"].__setitem__("decision_deadline_ticks", 2.5),
+        ["timing.decision_deadline_ticks", "2.5"]),
+    "unknown effect": (
+        lambda d: d["reactions"][0]["do"].append("robot.fly"),
+        ["reactions[0].do[1]", "robot.fly", "unknown effect"]),
+    "unknown atom": (
+        lambda d: d["invariants"][0].__setitem__("holds", "pigs_fly"),
+        ["invariants[0].holds", "pigs_fly", "unknown atom"]),
+    "unknown field": (
+        lambda d: d["timing"].__setitem__("warp", 9),
+        ["timing.warp", "Extra inputs are not permitted"]),
+    "e-stop not first": (
+        lambda d: d["priorities"].reverse(),
+        ["priorities[0]", "e-stop"]),
+}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_bad_spec_gets_one_line_naming_file_field_and_value(tmp_path, capsys, name):
+    mutate, needles = CASES[name]
+    path = _write(tmp_path, mutate)
+    code, out, err = _run(capsys, "verify", str(path))
+    assert code == 2
+    assert out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "Traceback" not in err
+    assert str(path) in lines[0]
+    for needle in needles:
+        assert needle in lines[0], (needle, lines[0])
+
+
+def test_yaml_syntax_error_names_the_line(tmp_path, capsys):
+    path = tmp_path / "broken.yaml"
+    path.write_text("spec_version: '1'\ntiming: {control_hz: 20\nname: x\n")
+    code, _, err = _run(capsys, "verify", str(path))
+    assert code == 2
+    assert f"{path}:3:" in err and "YAML syntax error" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_missing_file(capsys, tmp_path):
+    code, _, err = _run(capsys, "verify", str(tmp_path / "nope.yaml"))
+    assert code == 2 and "no such file" in err
+
+
+def test_usage_error_exits_2(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["verify", "--events-per-tick", "many"])
+    assert exc.value.code == 2
+    assert "invalid int value" in capsys.readouterr().err
+
+
+def test_diagram_and_trace_reject_bad_paths(capsys, tmp_path):
+    trace = tmp_path / "t.jsonl"
+    trace.write_text('{"step": 1, "event": {"kind": "teleport"}, "commands": []}\n')
+    code, _, err = _run(capsys, "trace", "check", str(trace))
+    assert code == 2 and f"{trace}:1:" in err and "teleport" in err
+    trace.write_text("not json\n")
+    code, _, err = _run(capsys, "trace", "check", str(trace))
+    assert code == 2 and "not JSON" in err

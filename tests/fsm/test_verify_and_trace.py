@@ -1,0 +1,151 @@
+"""`vita-e verify` (exhaustive), `--mutants`, `diagram` and `trace check`, end to end."""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import pytest
+from helpers import ScriptedRun
+
+from vita_e.cli import main
+from vita_e.fsm import events as ev
+from vita_e.fsm.checker import check
+from vita_e.fsm.environment import EnvBounds
+from vita_e.fsm.mutants import generate, load_equivalent, run_mutants
+from vita_e.fsm.spec import load_spec, load_spec_data, spec_from_data
+from vita_e.fsm.trace import TraceWriter
+
+SPEC = load_spec()
+DATA, _ = load_spec_data()
+
+
+def test_default_spec_holds_exhaustively_with_json_contract(capsys):
+    assert main(["verify", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert set(result) == {"states", "transitions", "seconds", "invariants", "counterexample"}
+    assert result["states"] > 10_000 and result["transitions"] > result["states"]
+    assert result["invariants"] == {inv.id: "holds" for inv in SPEC.invariants}
+    assert result["counterexample"] is None
+
+
+def _mutated(fn) -> dict:
+    data = copy.deepcopy(DATA)
+    fn(data)
+    return data
+
+
+def test_a_broken_spec_fails_with_the_shortest_counterexample(tmp_path, capsys):
+    import yaml
+
+    # HALT no longer stops the robot
+    def drop_stop(d):
+        for r in d["reactions"]:
+            if r["id"] == "halt_by_standby":
+                r["do"].remove("robot.stop_halt")
+
+    path = tmp_path / "mutant.yaml"
+    path.write_text(yaml.safe_dump(_mutated(drop_stop), sort_keys=False))
+    assert main(["verify", str(path), "--json"]) == 1
+    result = json.loads(capsys.readouterr().out)
+    assert result["invariants"]["halt_stops_motion"] == "violated"
+    assert result["counterexample"]
+    mutant = spec_from_data(yaml.safe_load(path.read_text()))
+    events = [ev.event_from_dict(e) for e in check(mutant).counterexamples["halt_stops_motion"]]
+    # the counterexample replays: the same events really violate the invariant
+    run = ScriptedRun(spec=mutant, check=False)
+    for e in events:
+        run.send(e)
+    assert any(v.invariant == "halt_stops_motion" for v in run.violations)
+    # and it is short: act, switch to the standby, stop
+    assert len(events) <= 14
+    assert main(["verify", str(path)]) == 1
+    text = capsys.readouterr().out
+    assert "FAIL halt_stops_motion" in text and "shortest counterexample" in text
+
+
+def test_remove_the_epoch_check_is_caught():
+    def drop_epoch(d):
+        for r in d["reactions"]:
+            if r["id"] == "execute_chunk":
+                r["conditions"].remove("epoch_current")
+
+    result = check(spec_from_data(_mutated(drop_epoch)), stop_at_first=True)
+    assert result.invariants["no_stale_output"] == "violated" or result.invariants["one_driver"] == "violated"
+
+
+def test_widening_the_decision_deadline_breaks_the_input_bound():
+    result = check(spec_from_data(_mutated(lambda d: d["timing"].__setitem__("decision_deadline_ticks", 5))),
+                   stop_at_first=True)
+    assert result.invariants["input_decided"] == "violated"
+
+
+def test_swapping_estop_priority_is_rejected_or_caught():
+    results = list(run_mutants(DATA, only="swap_priorities:estop<->emergency_stop"))
+    assert results and all(r.killed_by for r in results)
+
+
+def test_every_mutant_is_generated_once_and_equivalents_have_reasons():
+    ids = [m.id for m in generate(DATA)]
+    assert len(ids) == len(set(ids)) > 100
+    for mid, reason in load_equivalent().items():
+        assert mid in ids, f"equivalent_mutants.yaml names an unknown mutant {mid}"
+        assert len(reason) > 20
+
+
+def test_deeper_bound_two_events_per_tick_also_holds():
+    """Two contending events in one tick: what the priorities decide (about 2-3 minutes)."""
+    result = check(SPEC, EnvBounds(events_per_tick=2))
+    assert result.complete
+    assert result.ok, result.violated_detail
+    assert result.states > 100_000
+
+
+def test_diagram_is_drawn_from_the_spec(tmp_path, capsys):
+    assert main(["diagram", "--out", str(tmp_path)]) == 0
+    mermaid = (tmp_path / "vita_e.mmd").read_text()
+    dot = (tmp_path / "vita_e.dot").read_text()
+    for state in SPEC.model_states:
+        assert state in mermaid and f'"{state}"' in dot
+    for tr in SPEC.model_machine.transitions:
+        if tr.trigger not in ("preempt", "abort", "fail") or tr.dest not in tr.source:
+            assert tr.trigger in mermaid
+
+
+def _trace(tmp_path, tamper=None):
+    run = ScriptedRun()
+    _, loop = run.start_task()
+    run.feed_chunk(loop)
+    run.say("stop!")
+    run.tick()
+    run.reply(run.last(ev.StartInference), "[HALT] Stopping.")
+    run.tick(2)
+    path = tmp_path / "run.jsonl"
+    with path.open("w") as f:
+        w = TraceWriter(f, SPEC)
+        for i, (event, commands) in enumerate(run.log):
+            if tamper is not None and i == len(run.log) - 1:
+                commands = commands + [tamper(loop)]
+            w.write(event, commands)
+    return path
+
+
+def test_trace_check_accepts_a_real_run(tmp_path, capsys):
+    path = _trace(tmp_path)
+    assert main(["trace", "check", str(path)]) == 0
+    assert "every invariant holds" in capsys.readouterr().out
+    assert main(["trace", "check", str(path), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["ok"] and report["first_violation"] is None
+
+
+def test_trace_check_names_the_first_violated_invariant(tmp_path, capsys):
+    path = _trace(tmp_path, tamper=lambda loop: ev.ExecuteChunk(loop.model, loop.epoch, 999))
+    assert main(["trace", "check", str(path), "--json"]) == 1
+    report = json.loads(capsys.readouterr().out)
+    assert report["first_violation"]["invariant"] in {"halt_latched", "no_stale_output", "one_driver"}
+    assert report["conformance"]  # the spec would not have produced that command
+    assert main(["trace", "check", str(path)]) == 1
+    assert "violated" in capsys.readouterr().out
+
+
