@@ -5,7 +5,6 @@ from __future__ import annotations
 import copy
 import json
 
-import pytest
 from helpers import ScriptedRun
 
 from vita_e.cli import main

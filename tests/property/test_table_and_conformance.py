@@ -90,11 +90,9 @@ def test_every_transition_in_an_implementation_trace_is_allowed_by_the_spec(seed
     core = explorer.core
     core.transition_log = []
     world = World()
-    uid = 0
     fired = 0
-    for _ in range(3000):
+    for uid in range(1, 3001):
         view = core.view()
-        uid += 1
         choices = list(world.enabled(view, uid, explorer.bounds))
         event = rng.choice(choices)
         before = {n: (s.state, s.role) for n, s in core.slots.items()}

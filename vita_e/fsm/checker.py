@@ -11,13 +11,13 @@ Leads-to invariants are checked on the explored graph by backward reachability.
 from __future__ import annotations
 
 import dataclasses
-from array import array
 import functools
 import hashlib
 import multiprocessing
 import os
 import re
 import time
+from array import array
 from collections import deque
 from dataclasses import dataclass, field
 from typing import Any

@@ -50,7 +50,7 @@ def _bounds(args: argparse.Namespace) -> Any:
 
 def _verify(args: argparse.Namespace) -> int:
     from vita_e.fsm.checker import check
-    from vita_e.fsm.spec import load_spec, load_spec_data, spec_from_data
+    from vita_e.fsm.spec import load_spec_data, spec_from_data
 
     if args.mutants:
         return _verify_mutants(args)

@@ -20,7 +20,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-
 from vita_e.fsm import events as ev
 from vita_e.fsm.machines import attach_machines
 from vita_e.fsm.spec import Reaction, Spec, load_spec
@@ -31,7 +30,6 @@ from vita_e.policy.control_language import (
     OutputFinished,
     SpeechComplete,
 )
-
 
 INTERNAL_ERROR = "internal: "  # prefix of FaultRecorded reasons for failed triggers
 

@@ -9,18 +9,17 @@ would clear the queue and silently lose a queued trigger (e.g. a HALT).
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Callable
 from typing import Any
 
-import logging
-
 from transitions import EventData, Machine
+
+from vita_e.fsm.spec import Spec
 
 # Both machines bind the helper methods `trigger`/`may_trigger` on the same model object;
 # `transitions` warns that the second binding is skipped, which is what we want.
 logging.getLogger("transitions.core").setLevel(logging.ERROR)
-
-from vita_e.fsm.spec import Spec
 
 
 def model_machine_config(spec: Spec) -> dict[str, Any]:
@@ -60,10 +59,6 @@ def transition_table(spec: Spec) -> dict[tuple[str, str], list[tuple[str, tuple[
     Used by the exhaustive table test and the diagram writer; it reads what
     `transitions` built, so it shows what the runtime will actually do.
     """
-
-    class _Probe:
-        def __getattr__(self, name: str) -> Callable[..., bool]:  # guards/callbacks resolve lazily
-            return lambda *a, **k: True
 
     machine = Machine(model=None, **model_machine_config(spec), auto_transitions=False)
     table: dict[tuple[str, str], list[tuple[str, tuple[str, ...], tuple[str, ...]]]] = {}
