@@ -120,7 +120,7 @@ reactions:
   - {id: estop_press, event: estop, pattern: estop,
      do: [robot.stop_estop, latch.set_estop, speech.cut, self.abort, other.abort]}
   - {id: estop_release, event: estop_reset, pattern: bookkeeping,
-     conditions: [estop_latched], do: [latch.clear_estop, latch.set_halt]}
+     conditions: [estop_latched, reset_after_estop], do: [latch.clear_estop, latch.set_halt]}
 
   # ---- [HALT] ---------------------------------------------------------------
   - {id: halt_by_active, event: decision.halt, pattern: emergency_stop, self_role: active,
@@ -264,6 +264,12 @@ invariants:
     kind: bounded_response
     trigger: interrupting_decision
     response: speech_quiet
+    within_ticks: 1
+  - id: decision_honoured
+    statement: A decision of a live turn is recorded as what it is (reply answered, [ACT] acted - or refused under a latched e-stop -, [HALT] halted, ignore ignored) within 1 tick, unless the turn is superseded or fails first.
+    kind: bounded_response
+    trigger: decision_made
+    response: decision_recorded
     within_ticks: 1
   - id: act_starts
     statement: An [ACT] acted on starts its action loop within 1 tick unless a retraction must end first (or a stop, fault or newer [ACT] cancels it).

@@ -256,7 +256,43 @@ def _said(s: StepFacts) -> Any:
     return _Closing(lambda key: stopped or key[1] in spoken or bool(newer - {key[1]}))
 
 
+# What each decision of a live turn must be recorded as (besides being superseded or failed).
+HONOURED_AS = {"respond": "answered", "end": "answered", "act": "acted", "halt": "halted",
+               "ignore": "ignored", "malformed": "ignored"}
+CANCELLED = ("superseded", "failed")
+
+
+def _decision_made(s: StepFacts) -> set[Any]:
+    """(turn, outcome) for every decision a live turn made in this step."""
+    out = set()
+    for turn, decision in s.decisions:
+        outcome = HONOURED_AS[decision]
+        out.add((turn, outcome))
+        if decision == "act":  # an [ACT] under a latched e-stop is refused instead
+            out.add((turn, "refused?"))
+    return out
+
+
+def _decision_recorded(s: StepFacts) -> Any:
+    recorded = {(c.turn, c.outcome) for c in s.commands if isinstance(c, ev.Decided)}
+    cancelled = {c.turn for c in s.commands if isinstance(c, ev.Decided) and c.outcome in CANCELLED}
+    refused_ok = s.t_after.estop_latch
+
+    def closes(key: Any) -> bool:
+        turn, outcome = key
+        if turn in cancelled:
+            return True
+        if outcome == "refused?":  # the twin of an [ACT] key: closed with it
+            return (turn, "acted") in recorded or (refused_ok and (turn, "refused") in recorded)
+        if outcome == "acted" and refused_ok and (turn, "refused") in recorded:
+            return True
+        return key in recorded
+
+    return _Closing(closes)
+
+
 TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
+    "decision_made": _decision_made,
     "act_owed": _act_owed,
     "retraction_ends_with_task_owed": _retraction_resumes,
     "speech_due": _speech_due,
@@ -267,6 +303,7 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
 }
 
 RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
+    "decision_recorded": _decision_recorded,
     "task_started": _task_started,
     "speech_said": _said,
     "robot_stop_commanded": lambda s: ALL if any(isinstance(c, ev.Halt) for c in s.commands) else set(),

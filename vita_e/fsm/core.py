@@ -97,6 +97,7 @@ class _Ctx:
     kind: str
     slot: _Slot
     data: dict[str, Any]
+    seq: int = 0  # arrival order within the tick
 
 
 class _Slot:
@@ -220,6 +221,7 @@ class Core:
         self._retraction: Id | None = None
         self._halt_latched = False
         self._estop_latched = False
+        self._estop_seq: int | None = None  # arrival of the e-stop latched in the current tick
         self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
         self._reactions = self._index_reactions(self.spec.reactions)
         self._triggers = frozenset(self.spec.model_triggers) | frozenset(self.spec.role_triggers)
@@ -236,6 +238,8 @@ class Core:
             and c.data.get("retraction") == self._retraction,
             "stream_current": lambda c: self._stream is not None and c.data.get("stream") == self._stream,
             "estop_latched": lambda c: self._estop_latched,
+            # a reset pressed before the e-stop (in the same tick) must not release it
+            "reset_after_estop": lambda c: self._estop_seq is None or c.seq > self._estop_seq,
             "halt_latched": lambda c: self._halt_latched,
         }
 
@@ -389,8 +393,8 @@ class Core:
             if slot.state == "speaking" and not slot.owns_speech():
                 self._fire(slot, "release")  # nothing to say: the turn is over at once
             return
-        if self._stream is not None:  # one voice at a time
-            self._emit(ev.StopSpeech(self._stream))
+        # one voice at a time is the spec's business (`speech.cut` before every reply); the
+        # one_voice monitor checks it, so no silent cut hides a missing one here
         self._stream = self._new_id(StreamId)
         self._stream_owner = slot.name
         self._emit(ev.Speak(self._stream, slot.name, turn, text))  # type: ignore[arg-type]
@@ -448,6 +452,7 @@ class Core:
         for item in ranked:
             self._apply(item)
             self._drain_errors()
+        self._estop_seq = None
         for slot in self._by_role():
             if slot.state == "thinking":
                 slot.age += 1
@@ -495,7 +500,7 @@ class Core:
     def _match(self, item: _Pending) -> Reaction | None:
         me = self._self_slot(item)
         other = self._other(me)
-        ctx = _Ctx(item.kind, me, item.data)
+        ctx = _Ctx(item.kind, me, item.data, item.seq)
         for r in self._reactions.get(item.kind, ()):
             if r.self_role is not None and me.role != r.self_role:
                 continue
@@ -525,7 +530,7 @@ class Core:
                 self._forget_turn(item.data.get("turn"))
             return
         self._emit(ev.Applied(reaction.id, reaction.pattern, me.name))  # type: ignore[arg-type]
-        ctx = _Ctx(item.kind, me, item.data)
+        ctx = _Ctx(item.kind, me, item.data, item.seq)
         previous, self._ctx = self._ctx, ctx
         try:
             for effect in reaction.do:
@@ -645,7 +650,8 @@ _GLOBAL_EFFECTS: dict[str, Callable[[Core, _Ctx], None]] = {
     "robot.execute_chunk": Core._fx_execute_chunk,
     "robot.chunk_done": Core._fx_chunk_done,
     "robot.retraction_finished": Core._fx_retraction_finished,
-    "latch.set_estop": _latch("_estop_latched", True),
+    "latch.set_estop": lambda core, ctx: (setattr(core, "_estop_latched", True),
+                                          setattr(core, "_estop_seq", ctx.seq)) and None,
     "latch.clear_estop": _latch("_estop_latched", False),
     "latch.set_halt": _latch("_halt_latched", True),
     "latch.clear_halt": _latch("_halt_latched", False),

@@ -167,10 +167,9 @@ class World:
             yield ev.SpeechFinished(stream)
         for retraction in self.retractions:
             yield ev.RetractionDone(retraction)
-        if view["estop_latched"]:
-            yield ev.EStopReset()
-        else:
-            yield ev.EStop()
+        yield ev.EStop() if not view["estop_latched"] else ev.EStopReset()
+        if not view["estop_latched"]:
+            yield ev.EStopReset()  # a reset button can be pressed at any time
         if bounds.faults:
             for name, state in view["states"].items():
                 if state in ("thinking", "acting", "retracting"):

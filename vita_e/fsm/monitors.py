@@ -341,14 +341,12 @@ class Monitor:
         return self._count_ticks(fresh) if isinstance(event, ev.Tick) else []
 
 
-def _obligation_order(item: tuple[Any, int]) -> tuple[str, int]:
-    """Sort obligation keys by kind and id value: stable under renumbering ids."""
+def _obligation_order(item: tuple[Any, int]) -> tuple[tuple[str, Any], ...]:
+    """Sort obligation keys by the kind and value of their parts: stable under renumbering ids."""
     key = item[0]
-    if isinstance(key, tuple):
-        return (str(key[0]), int(key[1]))
-    if isinstance(key, int):
-        return (type(key).__name__, int(key))
-    return (str(key), 0)
+    parts = key if isinstance(key, tuple) else (key,)
+    return tuple((type(p).__name__, int(p)) if isinstance(p, int) else (type(p).__name__, str(p))
+                 for p in parts)
 
 
 def _describe(x: Any) -> str:

@@ -120,6 +120,36 @@ def run_mutants(data: dict[str, Any], bounds: EnvBounds | None = None,
         except SpecError as exc:  # the schema itself rejects it: killed statically
             yield MutantResult(m, ["schema"], invalid=str(exc))
             continue
+        quick = random_walks(spec, bounds)
+        if quick:
+            yield MutantResult(m, quick)
+            continue
         r = check(spec, bounds, stop_at_first=True)
         killed = sorted(k for k, v in r.invariants.items() if v == "violated")
         yield MutantResult(m, killed, equivalent=None if killed else equivalent.get(m.id), states=r.states)
+
+
+def random_walks(spec: Any, bounds: EnvBounds | None = None, walks: int = 150, depth: int = 60,
+                 seed: int = 0) -> list[str]:
+    """Seeded random walks through the same explorer: a cheap first try at killing a mutant.
+
+    Returns the invariants violated on some walk (empty: nothing found; the exhaustive
+    search decides)."""
+    import random
+
+    from vita_e.fsm.checker import Explorer
+
+    explorer = Explorer(spec, bounds)
+    rng = random.Random(seed)
+    init = explorer.initial()
+    init_c = explorer.canonical(init)
+    for _ in range(walks):
+        state, canon = init, init_c
+        for _ in range(depth):
+            successors = explorer.successors(state, canon.max_raw)
+            bad = sorted({v.invariant for _, nxt, info in successors if nxt is None for v in info})
+            if bad:
+                return bad
+            _, state, text = rng.choice(successors)
+            canon = explorer.canonical(state, text)
+    return []

@@ -31,6 +31,7 @@ REACTION_GUARDS = (
     "retraction_current",  # the retraction reported done is the one in progress
     "stream_current",  # the speech stream reported finished is the one playing
     "estop_latched",
+    "reset_after_estop",  # the reset arrived after the e-stop that latched
     "halt_latched",
 )
 
