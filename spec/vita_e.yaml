@@ -245,6 +245,10 @@ invariants:
     statement: Output (chunks, speech) of a preempted or cancelled turn is never executed.
     kind: always
     holds: not (stale_chunk_executed or dead_speech)
+  - id: switch_retracts
+    statement: Switching from a running task to a new one retracts first - a new action loop never replaces a running one directly.
+    kind: always
+    holds: not switch_without_retraction
   - id: retract_before_new_task
     statement: After a switch, no chunk executes until retraction has ended or was aborted by a stop.
     kind: always
@@ -271,6 +275,12 @@ invariants:
     trigger: decision_made
     response: decision_recorded
     within_ticks: 1
+  - id: never_without_a_plan
+    statement: A requested chunk arrives, or the action loop or the robot is stopped, within 4 ticks - the robot is never left moving without a plan.
+    kind: bounded_response
+    trigger: chunk_requested
+    response: chunk_answered_or_stopped
+    within_ticks: 4
   - id: act_starts
     statement: An [ACT] acted on starts its action loop within 1 tick unless a retraction must end first (or a stop, fault or newer [ACT] cancels it).
     kind: bounded_response

@@ -55,6 +55,8 @@ class Segment:
     pattern: str | None = None
     moving_at_start: bool = False
     disturbed: bool = False
+    looping_at_start: bool = False  # an action loop was running when the segment began
+    retracted: bool = False  # the segment has commanded a retraction
     thinking_at_start: frozenset[str] = frozenset()  # models with an undecided turn when the step began
     waiting_at_start: frozenset[str] = frozenset()  # models waiting for a chunk when the step began
 
@@ -118,6 +120,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "spurious_deadline": ((ev.FaultRecorded,), False),
     "chunk_executed_cmd": ((ev.ExecuteChunk,), False),
     "reply_recorded": ((ev.Decided,), False),
+    "switch_without_retraction": ((ev.StartActionLoop,), False),
 }
 VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
 
@@ -137,6 +140,9 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "reply_recorded": lambda p: _is(p.cmd, ev.Decided) and p.cmd.outcome in REPLY_OUTCOMES
     and p.seg.moving_at_start,
     "action_disturbed": lambda p: p.seg.disturbed,
+    # a new loop starts in a reaction that began with another loop running, and nothing retracted
+    "switch_without_retraction": lambda p: _is(p.cmd, ev.StartActionLoop) and p.seg.looping_at_start
+    and not p.seg.retracted,
 }
 
 
@@ -291,7 +297,22 @@ def _decision_recorded(s: StepFacts) -> Any:
     return _Closing(closes)
 
 
+def _chunk_requested(s: StepFacts) -> set[Any]:
+    return {("chunk", c.model, c.epoch) for c in s.commands if isinstance(c, ev.RequestChunk)}
+
+
+def _chunk_answered(s: StepFacts) -> Any:
+    """The request was answered (chunk or [END]), or the loop or the robot was stopped."""
+    if any(isinstance(c, ev.Halt | ev.FaultRecorded) for c in s.commands) or isinstance(s.event, ev.EStop):
+        return ALL
+    done = {(c.model, c.epoch) for c in s.commands if isinstance(c, ev.CancelActionLoop)}
+    if isinstance(s.event, ev.ChunkReady | ev.TaskComplete):
+        done.add((s.event.model, s.event.epoch))
+    return _Closing(lambda key: (key[1], key[2]) in done)
+
+
 TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
+    "chunk_requested": _chunk_requested,
     "decision_made": _decision_made,
     "act_owed": _act_owed,
     "retraction_ends_with_task_owed": _retraction_resumes,
@@ -303,6 +324,7 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
 }
 
 RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
+    "chunk_answered_or_stopped": _chunk_answered,
     "decision_recorded": _decision_recorded,
     "task_started": _task_started,
     "speech_said": _said,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import gc
 import hashlib
 import multiprocessing
 import os
@@ -77,6 +78,8 @@ class Explorer:
     def __init__(self, spec: Spec, bounds: EnvBounds | None = None) -> None:
         self.spec = spec
         bounds = bounds or EnvBounds()
+        if bounds.result_lifetime is None:
+            bounds = dataclasses.replace(bounds, result_lifetime=spec.timing.chunk_deadline_ticks)
         if bounds.outputs is None:
             bounds = dataclasses.replace(bounds, outputs=representative_outputs(spec))
         self.bounds = bounds
@@ -143,6 +146,11 @@ class Explorer:
         return self.core.view_of_snapshot(state[0])
 
 
+@functools.cache
+def _field_names(cls: type) -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(cls))
+
+
 def _canonical_event(event: Any, canon: Canonical) -> Any:
     def conv(value: Any, name: str) -> Any:
         if isinstance(value, Id):
@@ -151,15 +159,19 @@ def _canonical_event(event: Any, canon: Canonical) -> Any:
             return _SWAP.get(value, value)
         return value
 
-    return type(event)(**{f.name: conv(getattr(event, f.name), f.name) for f in dataclasses.fields(event)})
+    cls = type(event)
+    return cls(**{name: conv(getattr(event, name), name) for name in _field_names(cls)})
 
 
 _WORKER: dict[str, Any] = {}
 
 
 def _init_worker(spec_data: dict[str, Any], bounds: EnvBounds) -> None:
+    import gc
+
     from vita_e.fsm.spec import spec_from_data
 
+    gc.disable()  # short-lived batches of small tuples: collection only costs time here
     _WORKER["explorer"] = Explorer(spec_from_data(spec_data), bounds)
     _WORKER["shipped"] = set()  # keys whose state this worker has already sent to the main process
 
@@ -222,9 +234,10 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
                 break
             if workers > 1 and len(frontier) >= 64:
                 if pool is None:
+                    gc.freeze()  # keep the parent's objects out of the children's collections
                     ctx = multiprocessing.get_context("fork")
                     pool = ctx.Pool(workers, _init_worker, (spec.model_dump(mode="python"), bounds))
-                size = max(1, len(frontier) // (workers * 4))
+                size = max(1, -(-len(frontier) // (workers * 2)))
                 chunks = [frontier[i:i + size] for i in range(0, len(frontier), size)]
                 expanded = [r for part in pool.imap(functools.partial(_expand_batch, atoms=atoms,
                                                                        ship_light=True), chunks)
@@ -293,6 +306,7 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     return CheckResult(len(parent), transitions, time.perf_counter() - start, invariants, counterexample,
                        {k: v[1] for k, v in first.items()}, per_invariant, complete,
                        {"late_outputs": b.late_outputs, "events_per_tick": b.events_per_tick,
+                        "result_lifetime": b.result_lifetime,
                         "faults": b.faults, "outputs": list(b.outputs or ())})
 
 

@@ -42,7 +42,7 @@ def _bounds(args: argparse.Namespace) -> Any:
     from vita_e.fsm.environment import EnvBounds
 
     if args.events_per_tick is None:
-        return EnvBounds()
+        return None  # the checker's defaults, derived from the spec
     if args.events_per_tick < 1:
         raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
     return EnvBounds(events_per_tick=args.events_per_tick)

@@ -573,6 +573,10 @@ class Core:
         self._last_chunk = None
         self._retraction = None
 
+    def _fx_set_estop(self, ctx: _Ctx) -> None:
+        self._estop_latched = True
+        self._estop_seq = ctx.seq  # a reset that arrived before this e-stop cannot release it
+
     def _fx_retract(self, ctx: _Ctx) -> None:
         self._retraction = self._new_id(RetractionId)
         self._robot = "retracting"
@@ -650,8 +654,7 @@ _GLOBAL_EFFECTS: dict[str, Callable[[Core, _Ctx], None]] = {
     "robot.execute_chunk": Core._fx_execute_chunk,
     "robot.chunk_done": Core._fx_chunk_done,
     "robot.retraction_finished": Core._fx_retraction_finished,
-    "latch.set_estop": lambda core, ctx: (setattr(core, "_estop_latched", True),
-                                          setattr(core, "_estop_seq", ctx.seq)) and None,
+    "latch.set_estop": Core._fx_set_estop,
     "latch.clear_estop": _latch("_estop_latched", False),
     "latch.set_halt": _latch("_halt_latched", True),
     "latch.clear_halt": _latch("_halt_latched", False),

@@ -12,19 +12,22 @@ Bounds (stated, so the exhaustive result says what it covers):
   behaviour (the Hypothesis suite does deliver late output, to test that drop);
 * an action worker keeps at most ``late_outputs`` chunk requests outstanding
   (the newest, plus older ones that may still arrive late after a cancel), and
-  delivers in order: once a newer result arrives, older ones cannot;
+  delivers in order: once a newer result arrives, older ones cannot; a result
+  comes within ``result_lifetime`` ticks of its request (the spec's chunk
+  deadline: a worker slower than that is declared hung) or never;
 * each outstanding chunk request is answered by a chunk or by ``[END]`` (the
   progress check of the same loop iteration);
-* at most ``events_per_tick`` events arrive between two ticks, at most one of
-  them an utterance; after the first, only events that can contend with it for
-  the same tick (``contending``: a controller output, a fault, the e-stop) --
-  that is what the spec's priorities decide.
+* at most ``events_per_tick`` events arrive between two ticks. Several arrive in
+  one tick only if all of them contend for it (``contending``: controller
+  output, chunk, [END], retraction done, fault, e-stop, reset) -- that is what
+  the spec's priorities decide; an utterance, a speech end or a chunk-executed
+  report arrives alone (routing and bookkeeping come last in a tick anyway).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 from vita_e.fsm import events as ev
@@ -70,8 +73,10 @@ def representative_outputs(spec: Any, choices: tuple[str, ...] = OUTPUT_CHOICES)
 @dataclass(frozen=True, slots=True)
 class EnvBounds:
     late_outputs: int = 2
-    events_per_tick: int = 1
-    contending: tuple[type, ...] = (ev.ModelOutput, ev.Fault, ev.EStop)
+    events_per_tick: int = 2
+    result_lifetime: int | None = None  # ticks a chunk request can be answered (None: the spec's chunk deadline)
+    contending: tuple[type, ...] = (ev.ModelOutput, ev.Fault, ev.EStop, ev.EStopReset, ev.TaskComplete,
+                                    ev.ChunkReady, ev.RetractionDone)
     faults: bool = True
     outputs: tuple[str, ...] | None = None  # None: representative_outputs(spec)
 
@@ -98,49 +103,53 @@ class World:
     """What the scripted models, robot and speech channel may still deliver."""
 
     outs: tuple[tuple[str, int], ...] = ()  # (model, turn)
-    chunks: tuple[tuple[str, int, int], ...] = ()  # (model, epoch, index)
+    chunks: tuple[tuple[str, int, int, int], ...] = ()  # (model, epoch, index, ticks since requested)
     execs: tuple[tuple[str, int, int], ...] = ()  # executing chunk
     speech: tuple[int, ...] = ()
     retractions: tuple[int, ...] = ()
     since_tick: int = 0
-    heard: bool = False  # an utterance arrived since the last tick
+    contended: bool = False  # the event since the last tick may be joined by a contending one
 
     def after(self, event: Any, commands: list[Any], bounds: EnvBounds) -> World:
-        w = self
+        outs, chunks, execs, speech, retractions = (self.outs, self.chunks, self.execs, self.speech,
+                                                    self.retractions)
         if isinstance(event, ev.Tick):
-            w = replace(w, since_tick=0, heard=False)
+            since, contended = 0, False
+            # a worker answers every request within the chunk deadline or not at all (the core
+            # declares it hung at the deadline), so an old request stops being deliverable then
+            chunks = tuple((m, e, i, a + 1) for m, e, i, a in chunks if a + 1 < bounds.result_lifetime)
         else:
-            w = replace(w, since_tick=w.since_tick + 1, heard=w.heard or isinstance(event, ev.Utterance))
+            since = self.since_tick + 1
+            contended = isinstance(event, bounds.contending) and (since == 1 or self.contended)
             if isinstance(event, ev.ModelOutput):
-                w = replace(w, outs=tuple(x for x in w.outs if x != (event.model, event.turn)))
+                outs = tuple(x for x in outs if x != (event.model, event.turn))
             elif isinstance(event, ev.ChunkReady | ev.TaskComplete):
-                w = replace(w, chunks=_delivered(w.chunks, event.model, event.epoch,
-                                                 getattr(event, "index", None)))
+                chunks = _delivered(chunks, event.model, event.epoch, getattr(event, "index", None))
             elif isinstance(event, ev.ChunkExecuted):
-                w = replace(w, execs=())
+                execs = ()
             elif isinstance(event, ev.SpeechFinished):
-                w = replace(w, speech=tuple(s for s in w.speech if s != event.stream))
+                speech = tuple(x for x in speech if x != event.stream)
             elif isinstance(event, ev.RetractionDone):
-                w = replace(w, retractions=())
+                retractions = ()
         keep = bounds.late_outputs
         for c in commands:
             if isinstance(c, ev.StartInference):
-                w = replace(w, outs=_push(w.outs, (c.model, c.turn), c.model, 1))
+                outs = _push(outs, (c.model, c.turn), c.model, 1)
             elif isinstance(c, ev.CancelInference):
-                w = replace(w, outs=tuple(x for x in w.outs if x != (c.model, c.turn)))
+                outs = tuple(x for x in outs if x != (c.model, c.turn))
             elif isinstance(c, ev.RequestChunk):
-                w = replace(w, chunks=_push(w.chunks, (c.model, c.epoch, c.index), c.model, keep))
+                chunks = _push(chunks, (c.model, c.epoch, c.index, 0), c.model, keep)
             elif isinstance(c, ev.ExecuteChunk):
-                w = replace(w, execs=((c.model, c.epoch, c.index),))
+                execs = ((c.model, c.epoch, c.index),)
             elif isinstance(c, ev.Halt):
-                w = replace(w, execs=(), retractions=())
+                execs, retractions = (), ()
             elif isinstance(c, ev.Retract):
-                w = replace(w, execs=(), retractions=(c.retraction,))
+                execs, retractions = (), (c.retraction,)
             elif isinstance(c, ev.Speak):
-                w = replace(w, speech=(*w.speech, c.stream))
+                speech = (*speech, c.stream)
             elif isinstance(c, ev.StopSpeech):
-                w = replace(w, speech=tuple(s for s in w.speech if s != c.stream))
-        return w
+                speech = tuple(x for x in speech if x != c.stream)
+        return World(outs, chunks, execs, speech, retractions, since, contended)
 
     def enabled(self, view: dict[str, Any], new_uid: int, bounds: EnvBounds) -> Iterator[Any]:
         """Every event that may happen next."""
@@ -148,17 +157,18 @@ class World:
         if self.since_tick >= bounds.events_per_tick:
             return
         if self.since_tick:
-            yield from (e for e in self._enabled(view, new_uid, bounds) if isinstance(e, bounds.contending))
+            if self.contended:
+                yield from (e for e in self._enabled(view, new_uid, bounds) if isinstance(e, bounds.contending))
             return
         yield from self._enabled(view, new_uid, bounds)
 
     def _enabled(self, view: dict[str, Any], new_uid: int, bounds: EnvBounds) -> Iterator[Any]:
-        if not self.heard:
+        if not self.since_tick:
             yield ev.Utterance(new_uid, "user")
         for model, turn in self.outs:
             for text in bounds.outputs:
                 yield ev.ModelOutput(model, turn, text, True)  # type: ignore[arg-type]
-        for model, epoch, index in self.chunks:
+        for model, epoch, index, _ in self.chunks:
             yield ev.ChunkReady(model, epoch, index)  # type: ignore[arg-type]
             yield ev.TaskComplete(model, epoch, "Done.")  # type: ignore[arg-type]
         for model, epoch, index in self.execs:
@@ -178,7 +188,7 @@ class World:
                 yield ev.Fault(None, "robot fault")
 
     def snapshot(self) -> tuple[Any, ...]:
-        return (self.outs, self.chunks, self.execs, self.speech, self.retractions, self.since_tick, self.heard)
+        return (self.outs, self.chunks, self.execs, self.speech, self.retractions, self.since_tick, self.contended)
 
     @classmethod
     def from_snapshot(cls, snap: tuple[Any, ...]) -> World:

@@ -118,10 +118,13 @@ class Monitor:
     def __init__(self, spec: Spec) -> None:
         self.spec = spec
         self._always = [_plan(inv) for inv in spec.invariants if inv.kind == "always" and inv.holds]
+        self._at_end = [p for p in self._always if p.end_only or p.classes is None]
+        self._plans_at: dict[type, list[_Always]] = {}  # command class -> plans to evaluate at it
         self._bounded = [inv for inv in spec.invariants if inv.kind == "bounded_response"]
         self.leads_to = [inv for inv in spec.invariants if inv.kind == "leads_to"]
         self.t = Tracked()
-        self.obligations: dict[str, dict[Any, int]] = {inv.id: {} for inv in self._bounded}
+        # open obligations of bounded-response invariants: id -> {key: ticks waited}; absent = none
+        self.obligations: dict[str, dict[Any, int]] = {}
         self._parsers: dict[int, ControlLanguageParser] = {}
         self.steps = 0
         cl = spec.control_language
@@ -134,32 +137,38 @@ class Monitor:
         """Judge one step: the event, the commands it caused (in order), the view after it."""
         self.steps += 1
         commands = list(commands)
-        before = (frozenset(self.t.playing), frozenset(self.t.live_turns), frozenset(self.t.alive_epoch.values()),
-                  self.t.retraction_open, self.t.owed_task)
+        t = self.t
+        before = (frozenset(t.playing), frozenset(t.live_turns), frozenset(t.alive_epoch.values()),
+                  t.retraction_open, t.owed_task)
         decisions = self._observe_event(event)
         violations: list[Violation] = []
-        thinking = frozenset(m for m, _ in self.t.live_turns.values())
-        waiting = frozenset(self.t.waiting_chunk)
-        seg = Segment(None, self._moving(), False, thinking, waiting)
-        for cmd in [*commands, None]:
-            if isinstance(cmd, ev.Applied):
-                seg = Segment(cmd.pattern, self._moving(), False, thinking, waiting)
-            pos = None
-            for plan in self._always:
-                if plan.end_only:
-                    if cmd is not None:
-                        continue
-                elif plan.classes is not None and not isinstance(cmd, plan.classes):
-                    continue
-                if pos is None:
-                    pos = Position(event, cmd, view, self.t, seg)
-                if not plan.pred(pos):
-                    violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
-                                                f"at {_describe(cmd)} after {_describe(event)}"))
-            if cmd is not None:
-                if isinstance(cmd, DISTURBING):
-                    seg.disturbed = True
-                self._observe_command(cmd)
+        thinking = frozenset(m for m, _ in t.live_turns.values())
+        waiting = frozenset(t.waiting_chunk)
+        seg = Segment(None, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting)
+        for cmd in commands:
+            cls = type(cmd)
+            if cls is ev.Applied:
+                seg = Segment(cmd.pattern, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting)
+            plans = self._plans_at.get(cls)
+            if plans is None:
+                plans = self._plans_at[cls] = [p for p in self._always if not p.end_only and (
+                    p.classes is None or issubclass(cls, p.classes))]
+            if plans:
+                pos = Position(event, cmd, view, self.t, seg)
+                for plan in plans:
+                    if not plan.pred(pos):
+                        violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
+                                                    f"at {_describe(cmd)} after {_describe(event)}"))
+            if cls in DISTURBING:
+                seg.disturbed = True
+            if cls is ev.Retract:
+                seg.retracted = True
+            self._observe_command(cmd)
+        pos = Position(event, None, view, self.t, seg)
+        for plan in self._at_end:
+            if not plan.pred(pos):
+                violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
+                                            f"at end of step after {_describe(event)}"))
         violations.extend(self._bounded_step(event, commands, view, before, decisions))
         # one violation per invariant per step is enough
         seen: set[str] = set()
@@ -178,8 +187,7 @@ class Monitor:
                 t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open, tuple(sorted(t.closed_turns)),
                 t.owed_task, tuple(sorted(t.speech_of.items())),
                 tuple(sorted(t.waiting_chunk.items(), key=lambda kv: kv[1])),
-                tuple(tuple(sorted(self.obligations[inv.id].items(), key=_obligation_order))
-                      for inv in self._bounded))
+                tuple(_sorted_obligations(self.obligations.get(inv.id)) for inv in self._bounded))
 
     def restore(self, snap: tuple[Any, ...]) -> None:
         (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, closed, owed, speech, waiting,
@@ -188,7 +196,7 @@ class Monitor:
                          used_streams=set(used), playing=set(playing), alive_epoch=dict(alive), halt_latch=hl,
                          estop_latch=el, estop_reset_seen=ers, retraction_open=ro, closed_turns=set(closed),
                          owed_task=owed, speech_of=dict(speech), waiting_chunk=dict(waiting))
-        self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obl, strict=True)}
+        self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obl, strict=True) if v}
         self._parsers = {}
 
     def forget_ids_except(self, keep: set[tuple[str, int]]) -> None:
@@ -297,8 +305,10 @@ class Monitor:
 
     def _count_ticks(self, fresh_keys: set[tuple[str, Any]]) -> list[Violation]:
         out: list[Violation] = []
+        if not self.obligations:
+            return out
         for inv in self._bounded:
-            open_ = self.obligations[inv.id]
+            open_ = self.obligations.get(inv.id)
             if not open_:
                 continue
             for key in list(open_):
@@ -309,6 +319,8 @@ class Monitor:
                     out.append(Violation(inv.id, inv.statement, self.steps,
                                          f"no response for {key!r} within {inv.within_ticks} tick(s)"))
                     del open_[key]
+            if not open_:
+                del self.obligations[inv.id]
         return out
 
     def _bounded_step(self, event: Any, commands: list[Any], view: dict[str, Any], before: tuple[frozenset[int], ...],
@@ -322,8 +334,10 @@ class Monitor:
                           *before)
         fresh: set[tuple[str, Any]] = set()
         for inv in self._bounded:
-            open_ = self.obligations[inv.id]
+            open_ = self.obligations.get(inv.id)
             for key in TRIGGERS[inv.trigger](facts):  # type: ignore[index]
+                if open_ is None:
+                    open_ = self.obligations[inv.id] = {}
                 if key not in open_:
                     open_[key] = 0
                     fresh.add((inv.id, key))
@@ -338,7 +352,17 @@ class Monitor:
             else:
                 for key in closed:
                     open_.pop(key, None)
+            if not open_:
+                del self.obligations[inv.id]
         return self._count_ticks(fresh) if isinstance(event, ev.Tick) else []
+
+
+def _sorted_obligations(open_: dict[Any, int] | None) -> tuple[tuple[Any, int], ...]:
+    if not open_:
+        return ()
+    if len(open_) < 2:
+        return tuple(open_.items())
+    return tuple(sorted(open_.items(), key=_obligation_order))
 
 
 def _obligation_order(item: tuple[Any, int]) -> tuple[tuple[str, Any], ...]:
