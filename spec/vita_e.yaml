@@ -237,6 +237,10 @@ invariants:
     statement: At most one speech stream plays at a time.
     kind: always
     holds: at_most_one_stream
+  - id: voice_of_the_active
+    statement: Only the Active model speaks, except that the Standby answers while the Active model is in Action.
+    kind: always
+    holds: not standby_speaks_out_of_turn
   - id: cut_stays_cut
     statement: A cut or finished speech stream never plays again, and a dead turn never speaks.
     kind: always

@@ -92,12 +92,12 @@ def test_every_mutant_is_generated_once_and_equivalents_have_reasons():
         assert len(reason) > 20
 
 
-def test_deeper_bound_two_events_per_tick_also_holds():
-    """Two contending events in one tick: what the priorities decide (about 2-3 minutes)."""
-    result = check(SPEC, EnvBounds(events_per_tick=2))
+def test_deeper_bound_three_events_per_tick_also_holds():
+    """Three contending events in one tick (the default is two); takes a minute or two."""
+    result = check(SPEC, EnvBounds(events_per_tick=3))
     assert result.complete
     assert result.ok, result.violated_detail
-    assert result.states > 100_000
+    assert result.states > check(SPEC).states
 
 
 def test_diagram_is_drawn_from_the_spec(tmp_path, capsys):

@@ -121,6 +121,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "chunk_executed_cmd": ((ev.ExecuteChunk,), False),
     "reply_recorded": ((ev.Decided,), False),
     "switch_without_retraction": ((ev.StartActionLoop,), False),
+    "standby_speaks_out_of_turn": ((ev.Speak,), False),
 }
 VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
 
@@ -140,6 +141,9 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "reply_recorded": lambda p: _is(p.cmd, ev.Decided) and p.cmd.outcome in REPLY_OUTCOMES
     and p.seg.moving_at_start,
     "action_disturbed": lambda p: p.seg.disturbed,
+    # the voice belongs to the Active model, except while it acts (concurrency: the Standby answers)
+    "standby_speaks_out_of_turn": lambda p: _is(p.cmd, ev.Speak) and p.cmd.role != "active"
+    and not p.seg.moving_at_start and "action" not in p.view["modes"].values(),
     # a new loop starts in a reaction that began with another loop running, and nothing retracted
     "switch_without_retraction": lambda p: _is(p.cmd, ev.StartActionLoop) and p.seg.looping_at_start
     and not p.seg.retracted,

@@ -397,7 +397,7 @@ class Core:
         # one_voice monitor checks it, so no silent cut hides a missing one here
         self._stream = self._new_id(StreamId)
         self._stream_owner = slot.name
-        self._emit(ev.Speak(self._stream, slot.name, turn, text))  # type: ignore[arg-type]
+        self._emit(ev.Speak(self._stream, slot.name, turn, text, slot.role))  # type: ignore[arg-type]
 
     # -- model output ------------------------------------------------------
     def _on_model_output(self, event: ev.ModelOutput) -> None:

@@ -197,11 +197,14 @@ class Retract(_Wire):
 
 @dataclass(frozen=True, slots=True)
 class Speak(_Wire):
+    """Say ``text`` on a new stream; ``role`` is the speaker's role when it starts."""
+
     kind: ClassVar[str] = "speak"
     stream: int
     model: ModelName
     turn: int
     text: str
+    role: str = "active"
 
 
 @dataclass(frozen=True, slots=True)
