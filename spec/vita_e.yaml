@@ -237,6 +237,10 @@ invariants:
     statement: At most one speech stream plays at a time.
     kind: always
     holds: at_most_one_stream
+  - id: end_of_own_task
+    statement: A task ends on completion only by the [END] of its own action loop, never by a stale one.
+    kind: always
+    holds: not foreign_end
   - id: voice_of_the_active
     statement: Only the Active model speaks, except that the Standby answers while the Active model is in Action.
     kind: always
@@ -285,6 +289,12 @@ invariants:
     trigger: chunk_requested
     response: chunk_answered_or_stopped
     within_ticks: 4
+  - id: end_stops_cleanly
+    statement: When the running task's [END] comes, the robot is commanded to stop within 1 tick (unless a switch ends the loop first and retracts).
+    kind: bounded_response
+    trigger: task_judged_complete
+    response: robot_stopped_or_loop_ended
+    within_ticks: 1
   - id: act_starts
     statement: An [ACT] acted on starts its action loop within 1 tick unless a retraction must end first (or a stop, fault or newer [ACT] cancels it).
     kind: bounded_response

@@ -148,3 +148,14 @@ def test_trace_check_names_the_first_violated_invariant(tmp_path, capsys):
     assert "violated" in capsys.readouterr().out
 
 
+
+
+def test_a_sample_of_mutants_is_killed_or_listed_as_equivalent():
+    """Every 6th mutant (the full run is `vita-e verify --mutants`, recorded in docs/verification.md)."""
+    sample = {m.id for m in list(generate(DATA))[::6]}
+    results = list(run_mutants(DATA, ids=sample))
+    assert {r.mutant.id for r in results} == sample
+    survivors = [r.mutant.id for r in results if not r.killed_by and r.equivalent is None]
+    assert not survivors, survivors
+    invariant_ids = {inv.id for inv in SPEC.invariants} | {"schema"}
+    assert all(set(r.killed_by) <= invariant_ids for r in results)

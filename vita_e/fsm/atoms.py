@@ -45,6 +45,7 @@ class Tracked:
     closed_turns: set[int] = field(default_factory=set)  # turns whose output stream has ended
     owed_task: int | None = None  # the turn whose [ACT] has not started its action loop yet
     waiting_chunk: dict[str, int] = field(default_factory=dict)  # model -> epoch of an unanswered request
+    ends_reported: set[tuple[str, int]] = field(default_factory=set)  # [END]s received since the last tick
     speech_of: dict[int, bool] = field(default_factory=dict)  # turns whose complete speech is not empty
 
 
@@ -122,6 +123,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "reply_recorded": ((ev.Decided,), False),
     "switch_without_retraction": ((ev.StartActionLoop,), False),
     "standby_speaks_out_of_turn": ((ev.Speak,), False),
+    "foreign_end": ((ev.CancelActionLoop,), False),
 }
 VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
 
@@ -141,6 +143,9 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "reply_recorded": lambda p: _is(p.cmd, ev.Decided) and p.cmd.outcome in REPLY_OUTCOMES
     and p.seg.moving_at_start,
     "action_disturbed": lambda p: p.seg.disturbed,
+    # a task-completion reaction ends a loop other than the one whose [END] came in
+    "foreign_end": lambda p: _is(p.cmd, ev.CancelActionLoop) and p.seg.pattern == "task_completion"
+    and (p.cmd.model, p.cmd.epoch) not in p.t.ends_reported,
     # the voice belongs to the Active model, except while it acts (concurrency: the Standby answers)
     "standby_speaks_out_of_turn": lambda p: _is(p.cmd, ev.Speak) and p.cmd.role != "active"
     and not p.seg.moving_at_start and "action" not in p.view["modes"].values(),
@@ -315,7 +320,25 @@ def _chunk_answered(s: StepFacts) -> Any:
     return _Closing(lambda key: (key[1], key[2]) in done)
 
 
+def _task_judged_complete(s: StepFacts) -> set[Any]:
+    e = s.event
+    if isinstance(e, ev.TaskComplete) and e.epoch in s.epochs_before:
+        return {("end", e.model, e.epoch)}
+    return set()
+
+
+def _loop_stopped(s: StepFacts) -> Any:
+    """The robot was commanded to stop, or the loop was ended another way (a switch retracts)."""
+    if any(isinstance(c, ev.Halt) for c in s.commands) or isinstance(s.event, ev.EStop):
+        return ALL
+    if not any(isinstance(c, ev.Retract) for c in s.commands):
+        return set()
+    cancelled = {(c.model, c.epoch) for c in s.commands if isinstance(c, ev.CancelActionLoop)}
+    return _Closing(lambda key: (key[1], key[2]) in cancelled)
+
+
 TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
+    "task_judged_complete": _task_judged_complete,
     "chunk_requested": _chunk_requested,
     "decision_made": _decision_made,
     "act_owed": _act_owed,
@@ -328,6 +351,7 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
 }
 
 RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
+    "robot_stopped_or_loop_ended": _loop_stopped,
     "chunk_answered_or_stopped": _chunk_answered,
     "decision_recorded": _decision_recorded,
     "task_started": _task_started,

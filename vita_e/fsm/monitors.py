@@ -170,6 +170,8 @@ class Monitor:
                 violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
                                             f"at end of step after {_describe(event)}"))
         violations.extend(self._bounded_step(event, commands, view, before, decisions))
+        if isinstance(event, ev.Tick):
+            t.ends_reported.clear()  # the core has applied (or dropped) them at this tick
         # one violation per invariant per step is enough
         seen: set[str] = set()
         return [v for v in violations if not (v.invariant in seen or seen.add(v.invariant))]
@@ -187,15 +189,17 @@ class Monitor:
                 t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open, tuple(sorted(t.closed_turns)),
                 t.owed_task, tuple(sorted(t.speech_of.items())),
                 tuple(sorted(t.waiting_chunk.items(), key=lambda kv: kv[1])),
+                tuple(sorted(t.ends_reported, key=lambda me: me[1])),
                 tuple(_sorted_obligations(self.obligations.get(inv.id)) for inv in self._bounded))
 
     def restore(self, snap: tuple[Any, ...]) -> None:
         (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, closed, owed, speech, waiting,
-         obl) = snap
+         ends, obl) = snap
         self.t = Tracked(live_turns=dict(live), dead_turns=set(dead), turn_uid=dict(turn_uid), latest_uid=latest,
                          used_streams=set(used), playing=set(playing), alive_epoch=dict(alive), halt_latch=hl,
                          estop_latch=el, estop_reset_seen=ers, retraction_open=ro, closed_turns=set(closed),
-                         owed_task=owed, speech_of=dict(speech), waiting_chunk=dict(waiting))
+                         owed_task=owed, speech_of=dict(speech), waiting_chunk=dict(waiting),
+                         ends_reported=set(ends))
         self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obl, strict=True) if v}
         self._parsers = {}
 
@@ -231,6 +235,8 @@ class Monitor:
         elif isinstance(event, ev.ChunkReady | ev.TaskComplete):
             if t.waiting_chunk.get(event.model) == event.epoch:
                 del t.waiting_chunk[event.model]
+            if isinstance(event, ev.TaskComplete):
+                t.ends_reported.add((event.model, event.epoch))
         elif isinstance(event, ev.EStop):
             t.estop_latch, t.estop_reset_seen = True, False
             t.owed_task = None

@@ -109,11 +109,14 @@ def load_equivalent(path: Path = EQUIVALENT_PATH) -> dict[str, str]:
 
 
 def run_mutants(data: dict[str, Any], bounds: EnvBounds | None = None,
-                equivalent: dict[str, str] | None = None, only: str | None = None) -> Iterator[MutantResult]:
-    """Check each mutant (stopping at its first violation); yield results as they come."""
+                equivalent: dict[str, str] | None = None, only: str | None = None,
+                ids: set[str] | None = None) -> Iterator[MutantResult]:
+    """Check each mutant (stopping at its first violation); yield results as they come.
+
+    ``only`` keeps mutants whose id contains it; ``ids`` keeps exactly these ids."""
     equivalent = equivalent if equivalent is not None else load_equivalent()
     for m in generate(data):
-        if only and only not in m.id:
+        if (only and only not in m.id) or (ids is not None and m.id not in ids):
             continue
         try:
             spec = spec_from_data(m.data, f"mutant {m.id}")
