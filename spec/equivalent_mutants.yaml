@@ -75,3 +75,34 @@ drop_effect:act_interrupting_voice:other.preempt: &cut_releases >-
   speech.cut earlier in the same reaction releases a speaking Active model; otherwise it is
   idle or thinking a newer turn, which preempt leaves as it is.
 drop_effect:reply_interrupting_voice:other.preempt: *cut_releases
+
+# -- chunk execution: the epoch guard and the stops already exclude these -----------------
+drop_guard:execute_chunk:unless:halt_latched: &stopped_means_no_loop >-
+  A latched [HALT] or e-stop means every acting model was preempted or aborted, so no model is
+  acting and self_in/epoch_current already drop the chunk; the guards are defence in depth.
+drop_guard:execute_chunk:unless:estop_latched: *stopped_means_no_loop
+drop_filter:execute_chunk:self_in: *epoch_pins_model
+drop_filter:execute_chunk:self_role: *epoch_pins_model
+
+# -- the core's own picture of the robot -----------------------------------------------
+drop_reaction:chunk_done: &view_only >-
+  robot.chunk_done and robot.retraction_finished only update the core's view of the robot
+  (holding after a drained buffer or a finished retraction). Every way out of a task or a
+  retraction (END, HALT, switch, fault, e-stop) sets that view itself, and no invariant reads
+  it while a task runs.
+drop_effect:chunk_done:robot.chunk_done: *view_only
+drop_guard:chunk_done:conditions:chunk_current: *view_only
+drop_effect:retraction_finished:robot.retraction_finished: *view_only
+drop_effect:retraction_finished_idle:robot.retraction_finished: *view_only
+
+# -- a current retraction always has the Active model retracting ----------------------------
+drop_guard:retraction_finished:conditions:retraction_current: >-
+  The robot reports only the retraction in progress (a stop ends it, and a switch during
+  retraction keeps it), so a RetractionDone that is not current never arrives in the
+  environment; the guard protects a runtime that reports late.
+drop_filter:retraction_finished:self_in: &retraction_pins_model >-
+  While a retraction is current the Active model is retracting: every way out of retracting
+  (stop, fault, e-stop) also ends the retraction. So the filters never change which reaction
+  applies, and the idle fallback never applies.
+drop_filter:retraction_finished:self_role: *retraction_pins_model
+drop_reaction:retraction_finished_idle: *retraction_pins_model
