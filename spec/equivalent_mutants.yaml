@@ -106,3 +106,63 @@ drop_filter:retraction_finished:self_in: &retraction_pins_model >-
   applies, and the idle fallback never applies.
 drop_filter:retraction_finished:self_role: *retraction_pins_model
 drop_reaction:retraction_finished_idle: *retraction_pins_model
+drop_guard:retraction_finished_idle:conditions:retraction_current: *view_only
+
+# -- the speech channel's bookkeeping ------------------------------------------------------
+drop_reaction:speech_ended_speaking: &left_speaking >-
+  A model left in `speaking` after its speech ended is still in Hearing: new input then goes
+  to the Standby, whose real decision takes over (as with route_to_active dropped). Only the
+  sequence of roles differs.
+drop_effect:speech_ended_speaking:self.release: *left_speaking
+drop_guard:speech_ended_speaking:conditions:stream_current: >-
+  Releasing a speaking model when some other stream ends only changes which model hears next;
+  every reply still cuts the playing stream first, so one voice and the cut rules hold.
+drop_reaction:speech_ended: &stream_record >-
+  speech.finished only clears the core's record of the playing stream; with a stale record a
+  later reply cuts a stream that already ended, which does nothing.
+drop_guard:speech_ended:conditions:stream_current: *stream_record
+
+# -- faults --------------------------------------------------------------------------------
+drop_effect:fault_active_moving:speech.cut: >-
+  A fault stops motion; whether the speech channel finishes what it was saying is not
+  constrained (the e-stop silences the robot, a worker fault need not).
+drop_filter:fault_active_moving:self_in: >-
+  The reaction then also stops a robot that is not moving when the Active model faults, which
+  changes nothing but an extra Halt record.
+drop_filter:fault_active_moving:self_role: >-
+  Only the Active model is ever in Action, so self_in already implies the role.
+drop_filter:fault_standby:self_role: *earlier_catches_active
+drop_effect:robot_fault:latch.set_halt: >-
+  A robot fault stops the robot and aborts both models (every loop and retraction ends), so
+  nothing can move before a new [ACT], which would clear the HALT latch anyway.
+drop_effect:robot_fault:speech.cut: >-
+  A robot fault stops motion; whether the speech channel finishes what it was saying is not
+  constrained (the e-stop silences the robot, a fault need not).
+drop_effect:robot_fault:other.abort: >-
+  The robot fault already stopped the robot and aborted the Active model; the Standby can only
+  be idle, speaking or thinking, none of which moves the robot, and its later decision is
+  handled like any other.
+
+# -- priority pairs that never meet in one tick, or resolve the same either way -------------
+swap_priorities:concurrency<->reply: >-
+  reply is the Active model's decision in Hearing, concurrency the Standby's while the Active
+  model is in Action; the Active model never thinks in Action, so both never meet in one tick.
+swap_priorities:action_switching<->voice_interruption: >-
+  Both classes are decisions of the Standby, and a model decides once per turn, so they never
+  meet in one tick.
+swap_priorities:fault<->action_switching: >-
+  Either order satisfies every invariant: with the fault first the robot stops and the switch
+  then starts the new task from rest; with the switch first the robot retracts and the fault
+  only ends the old model's (already preempted) turn.
+swap_priorities:voice_interruption<->task_completion: >-
+  [END] needs the Active model in Action, and while it acts the Standby's decisions are
+  concurrency or action switching, never voice interruption: the two never meet in one tick.
+swap_priorities:task_completion<->concurrency: >-
+  Either order satisfies every invariant; they differ only in whether the Standby's answer or
+  the completion report is the one said last (each reply cuts the other).
+swap_priorities:reply<->ignore: &commutes >-
+  The two reactions touch different models and neither reads what the other changes, so
+  applying them in either order gives the same state and the same commands up to order.
+swap_priorities:ignore<->progress: *commutes
+swap_priorities:progress<->routing: *commutes
+swap_priorities:routing<->bookkeeping: *commutes

@@ -284,16 +284,22 @@ invariants:
     response: decision_recorded
     within_ticks: 1
   - id: never_without_a_plan
-    statement: A requested chunk arrives, or the action loop or the robot is stopped, within 4 ticks - the robot is never left moving without a plan.
+    statement: A requested chunk arrives, or the action loop or the robot is stopped, within 3 ticks after the tick of the request - the robot is never left moving without a plan.
     kind: bounded_response
     trigger: chunk_requested
     response: chunk_answered_or_stopped
-    within_ticks: 4
+    within_ticks: 3
   - id: end_stops_cleanly
     statement: When the running task's [END] comes, the robot is commanded to stop within 1 tick (unless a switch ends the loop first and retracts).
     kind: bounded_response
     trigger: task_judged_complete
     response: robot_stopped_or_loop_ended
+    within_ticks: 1
+  - id: fault_in_the_record
+    statement: Every reported fault (a worker or the robot) is recorded in the trace within 1 tick.
+    kind: bounded_response
+    trigger: fault_reported
+    response: fault_recorded
     within_ticks: 1
   - id: act_starts
     statement: An [ACT] acted on starts its action loop within 1 tick unless a retraction must end first (or a stop, fault or newer [ACT] cancels it).

@@ -337,7 +337,17 @@ def _loop_stopped(s: StepFacts) -> Any:
     return _Closing(lambda key: (key[1], key[2]) in cancelled)
 
 
+def _fault_reported(s: StepFacts) -> set[Any]:
+    return {("fault", s.event.model)} if isinstance(s.event, ev.Fault) else set()
+
+
+def _fault_recorded(s: StepFacts) -> Any:
+    recorded = {c.model for c in s.commands if isinstance(c, ev.FaultRecorded)}
+    return _Closing(lambda key: key[1] in recorded)
+
+
 TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
+    "fault_reported": _fault_reported,
     "task_judged_complete": _task_judged_complete,
     "chunk_requested": _chunk_requested,
     "decision_made": _decision_made,
@@ -351,6 +361,7 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
 }
 
 RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
+    "fault_recorded": _fault_recorded,
     "robot_stopped_or_loop_ended": _loop_stopped,
     "chunk_answered_or_stopped": _chunk_answered,
     "decision_recorded": _decision_recorded,

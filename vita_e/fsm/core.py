@@ -284,7 +284,9 @@ class Core:
         return self._tick
 
     def active(self) -> str:
-        return next(n for n, s in self.slots.items() if s.role == "active")
+        # with a broken spec no model may be Active; the one_active invariant reports that,
+        # and the core goes on with model I rather than failing
+        return next((n for n, s in self.slots.items() if s.role == "active"), "I")
 
     def _by_role(self) -> list[_Slot]:
         """Both slots, Active first: iteration never depends on a model's name."""
