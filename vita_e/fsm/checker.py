@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from vita_e.fsm import events as ev
-from vita_e.fsm.core import ID_KINDS, Core, Id, UttId
+from vita_e.fsm.core import Core, Id, UttId
 from vita_e.fsm.environment import EnvBounds, World, representative_outputs
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec
@@ -53,7 +53,6 @@ class CheckResult:
 
 _SWAP = {"I": "II", "II": "I"}
 _ID_RE = re.compile(r"([A-Z])#(\d+)")
-_KIND_BY_TAG = {k.tag: k for k in ID_KINDS}
 
 
 def present_ids(*parts: Any) -> set[tuple[str, int]]:
