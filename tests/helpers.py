@@ -78,6 +78,16 @@ class ScriptedRun:
     def decided(self) -> dict[int, str]:
         return {c.uid: c.outcome for c in self.all_commands() if isinstance(c, ev.Decided)}
 
+    def ask(self, text: str) -> ev.StartInference:
+        """Say ``text``, let the tick route it; the turn that hears it."""
+        self.say(text)
+        self.tick()
+        return self.last(ev.StartInference)
+
+    def moved_since(self, mark: int) -> bool:
+        """Was any motion commanded since ``mark``?"""
+        return any(isinstance(c, ev.ExecuteChunk | ev.StartActionLoop | ev.Retract) for c in self.since(mark))
+
     # -- common openings -------------------------------------------------
     def start_task(self, text: str = "put the toy in the basket") -> tuple[ev.StartInference, ev.StartActionLoop]:
         self.say(text)
@@ -87,6 +97,12 @@ class ScriptedRun:
         self.tick()
         loop = self.last(ev.StartActionLoop)
         return turn, loop
+
+    def moving(self, text: str = "put the toy in the basket") -> ev.StartActionLoop:
+        """A task started and its first chunk executing."""
+        _, loop = self.start_task(text)
+        self.feed_chunk(loop)
+        return loop
 
     def feed_chunk(self, loop: ev.StartActionLoop) -> ev.ExecuteChunk:
         request = [c for c in self.all_commands() if isinstance(c, ev.RequestChunk) and c.epoch == loop.epoch][-1]

@@ -14,9 +14,7 @@ def test_a_concurrency_answer_while_acting_motion_undisturbed():
     assert run.state("I") == "acting" and run.role("I") == "active"
     run.feed_chunk(loop)
     mark = run.mark()
-    run.say("what do you see?")
-    run.tick()
-    q = run.last(ev.StartInference)
+    q = run.ask("what do you see?")
     assert q.model == "II" and q.context == "put the toy in the basket"
     run.reply(q, "[RES] I see a can, a toy and a basket.", pieces=5)
     run.tick()
@@ -37,16 +35,12 @@ def test_a_concurrency_answer_while_acting_motion_undisturbed():
 
 def test_b_voice_interruption_cuts_speech_and_swaps_roles():
     run = ScriptedRun()
-    run.say("tell me a story")
-    run.tick()
-    t1 = run.last(ev.StartInference)
+    t1 = run.ask("tell me a story")
     run.reply(t1, "[RES] Once upon a time there was a very long story.")
     run.tick()
     story = run.last(ev.Speak)
     assert run.state("I") == "speaking"
-    run.say("okay, and pick up the can")
-    run.tick()
-    t2 = run.last(ev.StartInference)
+    t2 = run.ask("okay, and pick up the can")
     assert t2.model == "II"  # the Active model is busy speaking: input goes to Standby
     assert run.state("I") == "speaking"  # I keeps speaking while II thinks
     run.reply(t2, "[ACT] Sure. [INST] pick up the can", pieces=3)
@@ -78,11 +72,8 @@ def test_b_noise_interrupts_nothing():
 
 def test_c_action_switching_retracts_before_the_new_task():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
-    run.say("actually, pick up the can instead")
-    run.tick()
-    t2 = run.last(ev.StartInference)
+    loop = run.moving()
+    t2 = run.ask("actually, pick up the can instead")
     run.feed_chunk(loop)  # motion continues until II decides
     run.reply(t2, "[ACT] Sure, switching to the can. [INST] pick up the can")
     mark = run.mark()
@@ -107,11 +98,8 @@ def test_c_action_switching_retracts_before_the_new_task():
 
 def test_d_emergency_stop_latched_until_new_act():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
-    run.say("stop!")
-    run.tick()
-    t2 = run.last(ev.StartInference)
+    loop = run.moving()
+    t2 = run.ask("stop!")
     request = [c for c in run.all_commands() if isinstance(c, ev.RequestChunk)][-1]
     run.send(ev.ModelOutput("II", t2.turn, "[HALT]", False))  # decided: applied at the next tick
     run.send(ev.ChunkReady("I", loop.epoch, request.index))  # a chunk arrives in the same tick
@@ -123,13 +111,11 @@ def test_d_emergency_stop_latched_until_new_act():
     run.send(ev.ModelOutput("II", t2.turn, " Stopping now.", True))
     assert run.last(ev.Speak).text == "Stopping now."
     # latched: a question is answered without moving
-    run.say("what do you see?")
-    run.tick()
-    q = run.last(ev.StartInference)
+    q = run.ask("what do you see?")
     run.reply(q, "[RES] A can.")
     mark = run.mark()
     run.tick(3)
-    assert not any(isinstance(c, ev.ExecuteChunk | ev.StartActionLoop | ev.Retract) for c in run.since(mark))
+    assert not run.moved_since(mark)
     # only a new [ACT] moves again
     run.say("pick up the can")
     run.tick()
@@ -140,11 +126,8 @@ def test_d_emergency_stop_latched_until_new_act():
 
 def test_e_estop_input_stops_within_one_tick_and_reset_restarts_nothing():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
-    run.say("what is that?")
-    run.tick()
-    q = run.last(ev.StartInference)
+    loop = run.moving()
+    q = run.ask("what is that?")
     run.send(ev.EStop())
     mark = run.mark()
     run.tick()
@@ -154,7 +137,7 @@ def test_e_estop_input_stops_within_one_tick_and_reset_restarts_nothing():
     run.send(ev.EStopReset())
     mark = run.mark()
     run.tick(5)
-    assert not any(isinstance(c, ev.ExecuteChunk | ev.StartActionLoop | ev.Retract) for c in run.since(mark))
+    assert not run.moved_since(mark)
     # an [ACT] while still latched would be refused; after reset it acts
     run.say("pick up the can")
     run.tick()
@@ -192,8 +175,7 @@ def test_f_task_completion_returns_to_hearing():
 # ---------------------------------------------------------------- hard cases --
 def test_stop_while_both_models_are_busy_supersedes_the_question():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
+    run.moving()
     q_uid = run.say("what colour is the basket?")
     run.tick()
     q = run.last(ev.StartInference)
@@ -230,8 +212,7 @@ def test_act_decided_after_halt_belongs_to_an_older_turn_and_never_moves():
 
 def test_stop_during_retraction_stops_at_once_and_the_new_task_never_starts():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
+    run.moving()
     run.say("pick up the can instead")
     run.tick()
     run.reply(run.last(ev.StartInference), "[ACT] Sure. [INST] pick up the can")
@@ -250,16 +231,13 @@ def test_stop_during_retraction_stops_at_once_and_the_new_task_never_starts():
 
 def test_switch_during_retraction_keeps_retracting_and_starts_only_the_newest_task():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
+    run.moving()
     run.say("pick up the can instead")
     run.tick()
     run.reply(run.last(ev.StartInference), "[ACT] Sure. [INST] pick up the can")
     run.tick()
     retract = run.last(ev.Retract)
-    run.say("no, pick up the toy")
-    run.tick()
-    third = run.last(ev.StartInference)
+    third = run.ask("no, pick up the toy")
     run.reply(third, "[ACT] Okay. [INST] pick up the toy")
     mark = run.mark()
     run.tick()
@@ -291,8 +269,7 @@ def test_input_burst_every_utterance_gets_a_recorded_decision():
 
 def test_a_hung_model_is_a_fault_and_the_utterance_is_recorded_as_failed():
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
+    run.moving()
     run.send(ev.Fault("I", "worker raised"))
     run.tick()
     assert run.last(ev.Halt).category == 1
@@ -306,11 +283,8 @@ def test_end_and_switch_in_the_same_tick_resolve_by_priority_every_time():
     outcomes = set()
     for order in (0, 1):
         run = ScriptedRun()
-        _, loop = run.start_task()
-        run.feed_chunk(loop)
-        run.say("pick up the can instead")
-        run.tick()
-        t2 = run.last(ev.StartInference)
+        loop = run.moving()
+        t2 = run.ask("pick up the can instead")
         end = ev.TaskComplete("I", loop.epoch, "Done.")
         switch = ev.ModelOutput("II", t2.turn, "[ACT] Sure. [INST] pick up the can", True)
         for e in ((end, switch) if order == 0 else (switch, end)):

@@ -62,11 +62,8 @@ def test_core_machines_are_queued_with_an_exception_handler():
 
 def test_a_raising_callback_cannot_lose_a_halt(monkeypatch):
     run = ScriptedRun(check=False)
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
-    run.say("stop!")
-    run.tick()
-    stop = run.last(ev.StartInference)
+    run.moving()
+    stop = run.ask("stop!")
     original = _Slot.stop_action
 
     def raising(self):
@@ -90,11 +87,8 @@ def test_a_raising_callback_cannot_lose_a_halt(monkeypatch):
 
 def test_a_raising_callback_inside_the_halt_reaction_still_stops(monkeypatch):
     run = ScriptedRun(check=False)
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
-    run.say("stop!")
-    run.tick()
-    stop = run.last(ev.StartInference)
+    loop = run.moving()
+    stop = run.ask("stop!")
     monkeypatch.setattr(_Slot, "queue_speech", lambda self: (_ for _ in ()).throw(RuntimeError("tts down")))
     run.reply(stop, "[HALT] Stopping.")
     run.tick()

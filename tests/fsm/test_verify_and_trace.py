@@ -113,8 +113,7 @@ def test_diagram_is_drawn_from_the_spec(tmp_path, capsys):
 
 def _trace(tmp_path, tamper=None):
     run = ScriptedRun()
-    _, loop = run.start_task()
-    run.feed_chunk(loop)
+    loop = run.moving()
     run.say("stop!")
     run.tick()
     run.reply(run.last(ev.StartInference), "[HALT] Stopping.")
