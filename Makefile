@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
 
-.PHONY: setup run test verify lint bench
+.PHONY: setup run test verify lint bench models
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,15 @@ verify: run
 
 lint: $(STAMP)
 	$(BIN)/ruff check vita_e tests benchmarks
+
+# Regenerate the shipped checkpoints from scratch (demonstrations, data, both models).
+# Measured on the 2-core CPU: see docs/models.md.
+models: $(STAMP)
+	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e robot demos --task all --episodes 300 \
+	    --image-every 8 --out data/demos --overwrite --quiet
+	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e data controller --demos data/demos --out data/controller
+	$(BIN)/vita-e train controller --data data/controller --run runs/controller
+	$(BIN)/vita-e train expert --demos data/demos --run runs/expert
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/core_events.py

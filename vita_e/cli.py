@@ -18,6 +18,7 @@ from vita_e.errors import InputError
 _COMMAND_MODULES: tuple[str, ...] = (
     "vita_e.fsm.cli",
     "vita_e.robot.cli",
+    "vita_e.policy.cli",
 )
 
 

@@ -1,0 +1,150 @@
+"""The torch models: training makes the loss fall; the shipped checkpoints decide correctly.
+
+The training test records two demonstrations and a few rendered scenes (seconds), trains
+each model a few steps and asserts the loss at the end is below the loss at the start.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from vita_e.errors import InputError  # noqa: E402
+from vita_e.policy.control_language import parse  # noqa: E402
+from vita_e.policy.protocols import ActionExpert, Controller, ControllerInput  # noqa: E402
+
+
+def _render(objects: list[str], seed: int = 5) -> np.ndarray:
+    from vita_e.robot.scene import make_scene
+    from vita_e.robot.sim import MujocoRobot
+
+    with MujocoRobot(make_scene(objects, seed)) as robot:
+        return robot.observe(render=True).images["front"]
+
+
+@pytest.fixture(scope="module")
+def controller():
+    from vita_e.policy.controller import TorchController
+
+    return TorchController.load()
+
+
+@pytest.fixture(scope="module")
+def expert():
+    from vita_e.policy.action_expert import FlowMatchingExpert
+
+    return FlowMatchingExpert.load()
+
+
+def _losses(path: Path, phase: int | None = None) -> list[float]:
+    rows = [json.loads(line) for line in path.read_text().splitlines()]
+    return [r["loss"] for r in rows if phase is None or r.get("phase") == phase]
+
+
+def test_training_makes_the_loss_fall(tmp_path: Path) -> None:
+    from vita_e.policy.curation import build_controller_data
+    from vita_e.policy.train_controller import TrainConfig, train_controller
+    from vita_e.policy.train_expert import ExpertTrainConfig, train_expert
+    from vita_e.robot.demos import record_demos
+
+    demos = tmp_path / "demos"
+    record_demos(demos, ["pick up the can", "put the toy in the basket"], 2, image_every=8)
+    data = build_controller_data(demos, tmp_path / "cdata", scenes=12, examples=400, seed=1,
+                                 log=lambda _m: None)
+    cfg = TrainConfig(vision_steps=40, vision_batch=16, steps=60, batch=32, eval_every=1000,
+                      save_every=20, warmup=5, lr=2e-3)
+    ckpt = tmp_path / "c.pt"
+    train_controller(data, tmp_path / "crun", ckpt, cfg, log=lambda _m: None)
+    vision = _losses(tmp_path / "crun" / "metrics.jsonl", phase=1)
+    decoder = _losses(tmp_path / "crun" / "metrics.jsonl", phase=2)
+    assert np.mean(vision[-2:]) < vision[0]
+    assert np.mean(decoder[-2:]) < 0.7 * decoder[0]
+    # resume continues from the saved step instead of starting over
+    cfg2 = TrainConfig(**{**cfg.__dict__, "steps": 70})
+    train_controller(data, tmp_path / "crun", None, cfg2, resume=True, log=lambda _m: None)
+    assert json.loads((tmp_path / "crun" / "metrics.jsonl").read_text().splitlines()[-1])[
+        "step"] == 110
+    ecfg = ExpertTrainConfig(steps=60, batch=32, eval_every=1000, save_every=1000, warmup=5)
+    train_expert(demos, ckpt, tmp_path / "erun", tmp_path / "e.pt", ecfg, log=lambda _m: None)
+    flow = _losses(tmp_path / "erun" / "metrics.jsonl")
+    assert np.mean(flow[-2:]) < 0.8 * flow[0]
+
+
+def test_shipped_controller_known_decisions(controller) -> None:
+    assert isinstance(controller, Controller)
+    full = _render(["can", "toy", "basket", "plate"])
+    no_can = _render(["toy", "basket"])
+    out = parse(controller.generate(ControllerInput(full, "please pick up the can")))
+    assert (out.decision, out.instruction) == ("act", "pick up the can")
+    out = parse(controller.generate(ControllerInput(full, "put the toy in the basket")))
+    assert (out.decision, out.instruction) == ("act", "put the toy in the basket")
+    refusal = parse(controller.generate(ControllerInput(no_can, "please pick up the can")))
+    assert refusal.decision == "respond" and "can" in refusal.speech
+    assert parse(controller.generate(
+        ControllerInput(full, "stop!", task="pick up the can"))).decision == "halt"
+    assert parse(controller.generate(
+        ControllerInput(full, "honey, did you feed the cat?"))).decision == "ignore"
+    seen = parse(controller.generate(ControllerInput(no_can, "what do you see?"))).speech
+    assert "toy" in seen and "basket" in seen and "can" not in seen.split()
+
+
+def test_controller_streams_and_can_be_cancelled(controller) -> None:
+    img = _render(["can"])
+    stream = controller.stream(ControllerInput(img, "pick up the can"))
+    assert next(stream) == "[ACT]"  # the decision is the first piece
+    stream.close()  # cancelling between pieces is just not asking for more
+
+
+def test_shipped_expert_gives_a_chunk(controller, expert) -> None:
+    assert isinstance(expert, ActionExpert)
+    img = _render(["can"])
+    state = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.04], np.float32)
+    chunk = expert.act(controller.condition(img, "pick up the can"), state)
+    assert chunk.shape == (16, 8) and np.all(np.isfinite(chunk))
+    assert np.all((chunk[:, 7] >= 0) & (chunk[:, 7] <= 1))
+    calls = iter([False, True])
+    assert expert.act(controller.condition(img, "pick up the can"), state,
+                      should_stop=lambda: next(calls)) is None
+
+
+def test_bad_inputs_are_clear_errors(controller, expert, tmp_path: Path) -> None:
+    from vita_e.policy.controller import TorchController
+
+    with pytest.raises(InputError, match="file not found"):
+        TorchController.load(tmp_path / "missing.pt")
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a checkpoint")
+    with pytest.raises(InputError, match="not a readable checkpoint"):
+        TorchController.load(bad)
+    with pytest.raises(InputError, match=r"shape \(64, 64, 3\)"):
+        controller.generate(ControllerInput(np.zeros((64, 64, 3), np.uint8), "stop"))
+    with pytest.raises(InputError, match="unknown task"):
+        controller.generate(ControllerInput(_render([]), "stop", task="juggle the plates"))
+    with pytest.raises(InputError, match="expert state"):
+        expert.act(controller.condition(_render([]), "pick up the can"), np.zeros(3))
+
+
+def test_eval_commands_print_the_contract(tmp_path: Path, capsys) -> None:
+    from vita_e.cli import main
+
+    f = tmp_path / "u.yaml"
+    f.write_text(
+        "- {category: emergency_stop, text: stop now, objects: [can], acting: pick up the can,"
+        " expect: HALT}\n"
+        "- {category: task_completed, text: '', objects: [can], acting: pick up the can,"
+        " done: true, expect: END}\n"
+        "- {category: question, text: what do you see, objects: [toy, cup], expect: RES,"
+        " mentions: [toy, cup]}\n")
+    assert main(["eval", "controller", "--utterances", str(f), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) == {"items", "baseline", "finetuned"} and out["items"] == 3
+    assert set(out["finetuned"]) == {"emergency_stop", "task_completed", "question"}
+    assert main(["eval", "expert", "--task", "pick up the can", "--trials", "1", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) == {"task", "trials", "success_rate", "expert_success_rate"}
+    assert out["trials"] == 1 and out["expert_success_rate"] == 1.0

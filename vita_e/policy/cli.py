@@ -1,0 +1,151 @@
+"""``vita-e data|train|eval ...``: curate data, train and evaluate the two models.
+
+Registered by :mod:`vita_e.cli`. torch is imported only when one of these runs.
+Every bad input raises :class:`vita_e.errors.InputError` (one line, exit code 2).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from vita_e.errors import InputError
+
+
+def _positive(value: int, flag: str, upper: int = 10_000_000) -> int:
+    if not 1 <= value <= upper:
+        raise InputError(f"{flag} {value}: must be between 1 and {upper}")
+    return value
+
+
+def _log(msg: str) -> None:
+    print(msg, file=sys.stderr)
+
+
+def cmd_data_controller(args: argparse.Namespace) -> int:
+    from vita_e.policy.curation import build_controller_data
+
+    if not Path(args.demos).is_dir():
+        raise InputError(f"--demos {args.demos}: no such directory (record demonstrations "
+                         "with `vita-e robot demos`)")
+    build_controller_data(args.demos, args.out, scenes=_positive(args.scenes, "--scenes"),
+                          examples=_positive(args.examples, "--examples"), seed=args.seed,
+                          max_episodes=args.max_episodes, reuse_images=args.reuse_images,
+                          log=_log)
+    return 0
+
+
+def cmd_train_controller(args: argparse.Namespace) -> int:
+    from vita_e.policy.train_controller import TrainConfig, train_controller
+
+    cfg = TrainConfig(vision_steps=_positive(args.vision_steps, "--vision-steps"),
+                      steps=_positive(args.steps, "--steps"), seed=args.seed)
+    m = train_controller(args.data, args.run, args.out, cfg, resume=args.resume, log=_log)
+    print(json.dumps(m) if args.json else _summary(m))
+    return 0
+
+
+def cmd_train_expert(args: argparse.Namespace) -> int:
+    from vita_e.policy.train_expert import ExpertTrainConfig, train_expert
+
+    cfg = ExpertTrainConfig(steps=_positive(args.steps, "--steps"), seed=args.seed)
+    m = train_expert(args.demos, args.controller, args.run, args.out, cfg, resume=args.resume,
+                     max_episodes=args.max_episodes, log=_log)
+    print(json.dumps(m) if args.json else _summary(m))
+    return 0
+
+
+def _summary(m: dict[str, float]) -> str:
+    keys = [k for k in m if k.startswith(("val_", "train_seconds", "parameters", "loss"))]
+    return "\n".join(f"{k}: {m[k]:.4g}" if isinstance(m[k], float) else f"{k}: {m[k]}"
+                     for k in keys)
+
+
+def cmd_eval_controller(args: argparse.Namespace) -> int:
+    from vita_e.policy.evaluate import evaluate_controller, format_controller_table
+
+    result = evaluate_controller(args.utterances, checkpoint=args.checkpoint, seed=args.seed,
+                                 show_errors=args.errors and not args.json)
+    print(json.dumps(result) if args.json else format_controller_table(result))
+    return 0
+
+
+def cmd_eval_expert(args: argparse.Namespace) -> int:
+    from vita_e.policy.evaluate import evaluate_expert
+
+    result = evaluate_expert(args.task, _positive(args.trials, "--trials", 10_000),
+                             seed=args.seed, controller=args.controller, expert=args.checkpoint,
+                             video=args.video,
+                             execute=_positive(args.execute, "--execute", 16))
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(f"task: {result['task']}")
+        print(f"trials: {result['trials']} (seeds {args.seed}..{args.seed + result['trials'] - 1})")
+        print(f"{'system':<22} success_rate")
+        print(f"{'scripted expert':<22} {result['expert_success_rate']:.3f}")
+        print(f"{'flow-matching expert':<22} {result['success_rate']:.3f}"
+              f"  ({args.execute} of each 16-action chunk executed, then a new inference)")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("data", help="curate model training data")
+    dsub = p.add_subparsers(dest="data_command", required=True, parser_class=type(p))
+    q = dsub.add_parser("controller", help="controller examples from scenes and demonstrations")
+    q.add_argument("--demos", default="data/demos", help="demonstration dataset directory")
+    q.add_argument("--out", default="data/controller")
+    q.add_argument("--scenes", type=int, default=2500, help="rendered scenes (arm at home)")
+    q.add_argument("--examples", type=int, default=60000)
+    q.add_argument("--max-episodes", type=int, default=None)
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--reuse-images", action="store_true",
+                   help="keep OUT/images.npz, remake only the examples")
+    q.set_defaults(func=cmd_data_controller)
+
+    p = sub.add_parser("train", help="train the controller or the action expert")
+    tsub = p.add_subparsers(dest="train_command", required=True, parser_class=type(p))
+    q = tsub.add_parser("controller", help="train the controller (vision, then decoder)")
+    q.add_argument("--data", default="data/controller")
+    q.add_argument("--run", default="runs/controller", help="checkpoints + metrics.jsonl")
+    q.add_argument("--out", default="vita_e/policy/checkpoints/controller.pt")
+    q.add_argument("--vision-steps", type=int, default=5000)
+    q.add_argument("--steps", type=int, default=2000, help="decoder steps")
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--resume", action="store_true", help="continue from RUN/last.pt")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=cmd_train_controller)
+    q = tsub.add_parser("expert", help="train the flow-matching action expert")
+    q.add_argument("--demos", default="data/demos")
+    q.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
+    q.add_argument("--run", default="runs/expert")
+    q.add_argument("--out", default="vita_e/policy/checkpoints/expert.pt")
+    q.add_argument("--steps", type=int, default=3000)
+    q.add_argument("--max-episodes", type=int, default=None)
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--resume", action="store_true")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=cmd_train_expert)
+
+    p = sub.add_parser("eval", help="evaluate the controller or the action expert")
+    esub = p.add_subparsers(dest="eval_command", required=True, parser_class=type(p))
+    q = esub.add_parser("controller", help="per-category accuracy, baseline vs fine-tuned")
+    q.add_argument("--utterances", default="spec/utterances/test.yaml")
+    q.add_argument("--checkpoint", default=None)
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--errors", action="store_true", help="list the items the model got wrong")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=cmd_eval_controller)
+    q = esub.add_parser("expert", help="closed-loop success in MuJoCo beside the scripted expert")
+    q.add_argument("--task", required=True)
+    q.add_argument("--trials", type=int, default=30)
+    q.add_argument("--seed", type=int, default=100000, help="first scene seed (not in training)")
+    q.add_argument("--controller", default=None)
+    q.add_argument("--checkpoint", default=None)
+    q.add_argument("--video", default=None, help="write the first trial as .gif/.mp4")
+    q.add_argument("--execute", type=int, default=8,
+                   help="actions executed from each 16-action chunk before the next inference")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=cmd_eval_expert)

@@ -1,0 +1,230 @@
+"""The controller ("System 2"): image + what was said + running task -> control language.
+
+Architecture (a small analogue of the paper's VLM with a frozen LLM and a trained projector):
+
+* frozen MiniLM token states of the utterance, projected to the model width;
+* the trained :class:`~vita_e.policy.vision.VisionEncoder` (49 image tokens + 6 object slots);
+* a learned embedding of the running task (or "not acting");
+* a 2-layer transformer decoder over a closed word vocabulary, decoded greedily and
+  streamed piece by piece.
+
+The memory the decoder attends to (image tokens, slots, text, task) is the
+*hidden state* the action expert conditions on (:meth:`TorchController.condition`).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from vita_e.policy.checkpoint import load_checkpoint
+from vita_e.policy.protocols import ControllerInput
+from vita_e.policy.responses import piece_text
+from vita_e.policy.text_encoder import DIM as TEXT_DIM
+from vita_e.policy.text_encoder import MAX_TOKENS, TextEncoder, shared_text_encoder
+from vita_e.policy.vision import VisionEncoder, downsample
+
+MAX_OUTPUT = 24  # pieces; the longest target is 17
+DEFAULT_CHECKPOINT = Path(__file__).parent / "checkpoints" / "controller.pt"
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    vocab: tuple[str, ...]
+    tasks: tuple[str, ...]
+    dim: int = 128
+    heads: int = 4
+    layers: int = 2
+
+    def to_dict(self) -> dict[str, object]:
+        return {"vocab": list(self.vocab), "tasks": list(self.tasks), "dim": self.dim,
+                "heads": self.heads, "layers": self.layers}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, object]) -> ControllerConfig:
+        return cls(vocab=tuple(d["vocab"]), tasks=tuple(d["tasks"]),  # type: ignore[arg-type]
+                   dim=int(d["dim"]), heads=int(d["heads"]),  # type: ignore[arg-type]
+                   layers=int(d["layers"]))  # type: ignore[arg-type]
+
+
+@dataclass(frozen=True)
+class Condition:
+    """The controller's hidden states for one (image, instruction): what the expert reads."""
+
+    memory: torch.Tensor  # (M, dim)
+    pad: torch.Tensor  # (M,) bool, True where padding
+
+
+class ControllerNet(nn.Module):
+    def __init__(self, cfg: ControllerConfig) -> None:
+        super().__init__()
+        d = cfg.dim
+        self.cfg = cfg
+        self.vision = VisionEncoder(d, cfg.heads, len(cfg.tasks))
+        self.text_proj = nn.Sequential(nn.LayerNorm(TEXT_DIM), nn.Linear(TEXT_DIM, d))
+        self.task_emb = nn.Embedding(len(cfg.tasks) + 1, d)
+        self.segment = nn.Embedding(4, d)  # image tokens, slots, text, task
+        self.tok_emb = nn.Embedding(len(cfg.vocab), d)
+        self.pos_emb = nn.Parameter(torch.randn(1, MAX_OUTPUT + 1, d) * 0.02)
+        layer = nn.TransformerDecoderLayer(d, cfg.heads, 4 * d, dropout=0.1, batch_first=True,
+                                           norm_first=True, activation="gelu")
+        self.decoder = nn.TransformerDecoder(layer, cfg.layers)
+        self.norm = nn.LayerNorm(d)
+        self.out = nn.Linear(d, len(cfg.vocab))
+        self.register_buffer("causal", torch.triu(
+            torch.full((MAX_OUTPUT + 1, MAX_OUTPUT + 1), float("-inf")), 1), persistent=False)
+
+    def memory(self, images: torch.Tensor | None, text: torch.Tensor, text_mask: torch.Tensor,
+               task: torch.Tensor, vision: dict[str, torch.Tensor] | None = None
+               ) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
+        """Encode the inputs; returns (memory (B, M, d), padding mask (B, M), vision outputs).
+
+        ``vision`` may hold precomputed ``tokens`` and ``slots`` (training with the
+        vision encoder frozen) instead of ``images``.
+        """
+        v = vision if vision is not None else self.vision(images)
+        b = v["tokens"].shape[0]
+        seg = self.segment.weight
+        img = v["tokens"] + seg[0]
+        slots = v["slots"] + seg[1]
+        txt = self.text_proj(text) + seg[2]
+        tsk = (self.task_emb(task) + seg[3]).unsqueeze(1)
+        mem = torch.cat([img, slots, txt, tsk], dim=1)
+        pad = torch.cat([torch.zeros(b, img.shape[1] + slots.shape[1], dtype=torch.bool),
+                         ~text_mask.bool(), torch.zeros(b, 1, dtype=torch.bool)], dim=1)
+        return mem, pad, v
+
+    def decode(self, mem: torch.Tensor, pad: torch.Tensor, tokens: torch.Tensor) -> torch.Tensor:
+        """Logits (B, T, V) for next-token prediction given the prefix ``tokens`` (B, T)."""
+        t = tokens.shape[1]
+        x = self.tok_emb(tokens) + self.pos_emb[:, :t]
+        h = self.decoder(x, mem, tgt_mask=self.causal[:t, :t], memory_key_padding_mask=pad)
+        return self.out(self.norm(h))
+
+    def parameter_count(self) -> int:
+        return sum(p.numel() for p in self.parameters())
+
+
+class TorchController:
+    """The trained controller behind the :class:`~vita_e.policy.protocols.Controller` Protocol."""
+
+    def __init__(self, net: ControllerNet, text_encoder: TextEncoder | None = None,
+                 threads: int | None = None) -> None:
+        self.net = net.eval()
+        self.cfg = net.cfg
+        self.text_encoder = text_encoder or shared_text_encoder()
+        self.threads = threads
+        self._text_cache: dict[str, tuple[torch.Tensor, torch.Tensor]] = {}
+        self._lock = threading.Lock()
+        v = self.cfg.vocab
+        self.bos, self.eos, self.pad = v.index("<bos>"), v.index("<eos>"), v.index("<pad>")
+
+    @classmethod
+    def load(cls, path: str | Path | None = None, **kw: object) -> TorchController:
+        ckpt = load_checkpoint(path or DEFAULT_CHECKPOINT, kind="controller")
+        net = ControllerNet(ControllerConfig.from_dict(ckpt["config"]))
+        net.load_state_dict(ckpt["model"])
+        return cls(net, **kw)  # type: ignore[arg-type]
+
+    # ---- inputs ------------------------------------------------------------------
+    def _text(self, text: str) -> tuple[torch.Tensor, torch.Tensor]:
+        with self._lock:
+            hit = self._text_cache.get(text)
+        if hit is None:
+            hit = self.text_encoder.encode_one(text)
+            with self._lock:
+                if len(self._text_cache) > 4096:
+                    self._text_cache.clear()
+                self._text_cache[text] = hit
+        return hit
+
+    def _task(self, task: str | None) -> torch.Tensor:
+        from vita_e.robot.tasks import get_task
+
+        if task is None:
+            return torch.zeros(1, dtype=torch.long)
+        name = get_task(task, "controller task").name
+        if name not in self.cfg.tasks:
+            from vita_e.errors import InputError
+            raise InputError(f"controller task: {task!r} is not one this checkpoint knows "
+                             f"({', '.join(self.cfg.tasks)})")
+        return torch.tensor([1 + self.cfg.tasks.index(name)])
+
+    @torch.no_grad()
+    def _memory(self, image: np.ndarray, text: str, task: str | None
+                ) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
+        img = torch.from_numpy(downsample(image)).unsqueeze(0)
+        states, mask = self._text(text)
+        return self.net.memory(img, states, mask, self._task(task))
+
+    # ---- Protocol ------------------------------------------------------------------
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        """Greedy decoding, one piece per step; stop iterating to cancel."""
+        if self.threads:
+            torch.set_num_threads(self.threads)
+        mem, pad, _ = self._memory(inp.image, inp.text, inp.task)
+        tokens = torch.tensor([[self.bos]])
+        first = True
+        for _ in range(MAX_OUTPUT):
+            with torch.no_grad():
+                logits = self.net.decode(mem, pad, tokens)[0, -1]
+            logits[self.pad] = -math.inf
+            logits[self.bos] = -math.inf
+            nxt = int(logits.argmax())
+            if nxt == self.eos:
+                return
+            yield piece_text(self.cfg.vocab[nxt], first)
+            first = False
+            tokens = torch.cat([tokens, torch.tensor([[nxt]])], dim=1)
+
+    def generate(self, inp: ControllerInput) -> str:
+        return "".join(self.stream(inp))
+
+    def condition(self, image: np.ndarray, instruction: str) -> Condition:
+        mem, pad, _ = self._memory(image, instruction, instruction)
+        keep = condition_index(mem.shape[1])
+        return Condition(memory=mem[0, keep], pad=pad[0, keep])
+
+    @torch.no_grad()
+    def perceive(self, image: np.ndarray) -> dict[str, np.ndarray]:
+        """The vision encoder's own readout (presence probability, pose) - for diagnostics."""
+        v = self.net.vision(torch.from_numpy(downsample(image)).unsqueeze(0))
+        return {"presence": torch.sigmoid(v["presence"][0]).numpy(), "pose": v["pose"][0].numpy()}
+
+
+def condition_index(m: int) -> torch.Tensor:
+    """Which memory rows the expert reads: the 49 image tokens, the 6 object slots and the
+    running task (the instruction); the utterance's text tokens are the controller's own."""
+    return torch.cat([torch.arange(49 + 6), torch.tensor([m - 1])])
+
+
+def memory_batch(net: ControllerNet, images: np.ndarray, text_states: np.ndarray,
+                 text_mask: np.ndarray, tasks: np.ndarray, batch: int = 256,
+                 for_expert: bool = False,
+                 progress: Callable[[int], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Hidden states for many (112x112 image, text, task) rows, as float16 arrays."""
+    mems, pads = [], []
+    net.eval()
+    with torch.no_grad():
+        for i in range(0, len(images), batch):
+            m, p, _ = net.memory(torch.from_numpy(images[i:i + batch]),
+                                 torch.from_numpy(text_states[i:i + batch].astype(np.float32)),
+                                 torch.from_numpy(text_mask[i:i + batch]),
+                                 torch.from_numpy(tasks[i:i + batch]))
+            keep = condition_index(m.shape[1]) if for_expert else torch.arange(m.shape[1])
+            mems.append(m[:, keep].numpy().astype(np.float16))
+            pads.append(p[:, keep].numpy())
+            if progress:
+                progress(min(i + batch, len(images)))
+    return np.concatenate(mems), np.concatenate(pads)
+
+
+__all__ = ["ControllerConfig", "ControllerNet", "TorchController", "Condition", "MAX_TOKENS",
+           "memory_batch", "DEFAULT_CHECKPOINT"]

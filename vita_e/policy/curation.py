@@ -1,0 +1,363 @@
+"""Controller training data from rendered scenes and recorded demonstrations (paper §3.2.2).
+
+Two image pools:
+
+* **scenes**: seeded random tabletops (every object present or absent), the arm at
+  home, rendered at 224x224 - the robot when it is not acting;
+* **frames**: the images of the scripted expert's demonstrations, with their task,
+  whether the task is visibly done (the last frames of a success) or visibly not
+  (earlier frames; the in-between is left out), and the objects' poses.
+
+Examples pair an image with an utterance from :mod:`vita_e.policy.phrasing` and the
+running task; :func:`vita_e.policy.responses.target_text` labels them from what is in
+that image. Six categories (action, cannot execute, emergency stop, task completed,
+question, noise). Everything is seeded; the data are regenerated, never committed.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from vita_e.errors import InputError
+from vita_e.policy.phrasing import TASK_OF_PICK, UtteranceGenerator, family_is_heldout
+from vita_e.policy.responses import target_text
+from vita_e.policy.vision import OBJECTS, downsample, pose_targets
+from vita_e.robot.scene import (
+    CAN_HALF_HEIGHT,
+    CATALOGUE,
+    PLATE_HALF_HEIGHT,
+    TABLE_Z,
+    TOY_HALF,
+    SceneConfig,
+    make_scene,
+)
+from vita_e.robot.tasks import TASKS
+
+TASK_LIST = tuple(TASKS)  # index 0 = not acting, 1.. = these
+REST_Z = {"can": CAN_HALF_HEIGHT, "toy": TOY_HALF[2], "basket": 0.0, "plate": PLATE_HALF_HEIGHT,
+          "block": 0.02, "cup": 0.04}
+ROUND = {"can", "plate", "cup"}  # yaw means nothing for these
+CATEGORY_WEIGHTS = {"action": 0.24, "cannot_execute": 0.14, "emergency_stop": 0.14,
+                    "task_completed": 0.18, "question": 0.15, "noise": 0.15}
+DONE_MARGIN = {"pick": 10, "place": 5}  # ticks before success that already look done
+NOT_DONE_BEFORE = 30
+# how often each task is asked for (the two evaluated tasks more than the others)
+TASK_WEIGHTS = [0.35 if t in ("pick up the can", "put the toy in the basket") else 0.15
+                for t in TASKS]  # frames more than this many ticks before success look not done
+
+
+def task_index(task: str | None) -> int:
+    return 0 if task is None else 1 + TASK_LIST.index(task)
+
+
+@dataclass
+class ImagePool:
+    """Images (112x112) with what is in them."""
+
+    images: np.ndarray  # (N, 112, 112, 3) uint8
+    presence: np.ndarray  # (N, 6) bool
+    pose: np.ndarray  # (N, 6, 5) float32
+    pose_mask: np.ndarray  # (N, 6, 5) bool
+    task: np.ndarray  # (N,) int: task index (0 = scene, arm at home)
+    done: np.ndarray  # (N,) int8: 1 done, 0 not done, -1 in between
+    episode: np.ndarray  # (N,) int: demo episode (-1 for scenes)
+    tick: np.ndarray  # (N,) int
+    seed: np.ndarray  # (N,) int: scene seed (for the held-out split of images)
+
+    def save(self, path: Path) -> None:
+        np.savez(path, **{k: getattr(self, k) for k in self.__dataclass_fields__})
+
+    @classmethod
+    def load(cls, path: Path) -> ImagePool:
+        with np.load(path) as z:
+            return cls(**{k: z[k] for k in cls.__dataclass_fields__})
+
+    @classmethod
+    def concat(cls, pools: list[ImagePool]) -> ImagePool:
+        return cls(**{k: np.concatenate([getattr(p, k) for p in pools])
+                      for k in cls.__dataclass_fields__})
+
+
+def _static_pose(scene: SceneConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    presence = np.zeros(len(OBJECTS), bool)
+    xyz = np.zeros((len(OBJECTS), 3))
+    yaw = np.zeros(len(OBJECTS))
+    for p in scene.objects:
+        i = OBJECTS.index(p.name)
+        presence[i] = True
+        xyz[i] = (p.x, p.y, TABLE_Z + REST_Z[p.name])
+        yaw[i] = p.yaw
+    mask = np.repeat(presence[:, None], 5, axis=1)
+    for i, name in enumerate(OBJECTS):
+        if name in ROUND:
+            mask[i, 3:] = False
+    return presence, pose_targets(xyz, yaw), mask
+
+
+def random_scene_objects(rng: np.random.Generator) -> list[str]:
+    names = [o for o in ("can", "toy", "basket", "plate") if rng.random() < 0.55]
+    names += [o for o in ("block", "cup") if rng.random() < 0.3]
+    return [str(n) for n in rng.permutation(names)]
+
+
+def render_scenes(count: int, seed: int, progress: Callable[[int], None] | None = None
+                  ) -> ImagePool:
+    """``count`` seeded tabletops with the arm at home, rendered by MuJoCo."""
+    from vita_e.robot.sim import MujocoRobot
+
+    rng = np.random.default_rng(seed)
+    robot: MujocoRobot | None = None
+    images, pres, poses, masks, seeds = [], [], [], [], []
+    for n in range(count):
+        s = int(seed * 1_000_003 + n)
+        scene = make_scene(random_scene_objects(rng), s)
+        if robot is None:
+            robot = MujocoRobot(scene)
+        else:
+            robot.reset(scene)
+        images.append(downsample(robot.observe(render=True).images["front"]))
+        p, q, m = _static_pose(scene)
+        pres.append(p)
+        poses.append(q)
+        masks.append(m)
+        seeds.append(s)
+        if progress:
+            progress(n + 1)
+    if robot is not None:
+        robot.close()
+    k = len(images)
+    return ImagePool(images=np.stack(images) if images else np.zeros((0, 112, 112, 3), np.uint8),
+                     presence=np.asarray(pres, bool).reshape(k, 6),
+                     pose=np.asarray(poses, np.float32).reshape(k, 6, 5),
+                     pose_mask=np.asarray(masks, bool).reshape(k, 6, 5),
+                     task=np.zeros(k, np.int64), done=np.full(k, -1, np.int8),
+                     episode=np.full(k, -1, np.int64), tick=np.zeros(k, np.int64),
+                     seed=np.asarray(seeds, np.int64))
+
+
+def demo_frames(demos: str | Path, max_episodes: int | None = None,
+                progress: Callable[[int], None] | None = None) -> ImagePool:
+    """Every recorded image of the demonstrations, labelled done / not done / in between."""
+    from vita_e.robot.dataset import Dataset
+
+    ds = Dataset(demos)
+    images, pres, poses, masks, tasks, dones, eps, ticks, seeds = ([] for _ in range(9))
+    for n, (rec, arr) in enumerate(ds):
+        if max_episodes is not None and n >= max_episodes:
+            break
+        if not rec.success or rec.task not in TASKS:
+            continue
+        task = TASKS[rec.task]
+        p0, q0, m0 = _static_pose(rec.scene)
+        # final object positions from the free joints (objects come first in qpos)
+        final = {}
+        adr = 0
+        for o in rec.scene.objects:
+            if CATALOGUE[o.name].movable:
+                final[o.name] = rec_final = arr["final_qpos"][adr:adr + 3]
+                adr += 7
+                del rec_final
+        grasp = np.nonzero(arr["action"][:, 7] > 0.5)[0]
+        grasp_tick = int(grasp[0]) if len(grasp) else rec.num_steps
+        success_tick = rec.num_steps - 11
+        frames = arr["image_front"]
+        for k, row in enumerate(arr["image_tick"]):
+            t = int(row)
+            if t >= success_tick - DONE_MARGIN[task.kind]:
+                done = 1
+            elif t < success_tick - NOT_DONE_BEFORE:
+                done = 0
+            else:
+                done = -1
+            q, m = q0.copy(), m0.copy()
+            for name in ("can", "toy", "block", "cup"):
+                i = OBJECTS.index(name)
+                if not p0[i]:
+                    continue
+                if name == task.obj and t >= grasp_tick:
+                    if t >= rec.num_steps - 12:  # resting/held still: final pose is right
+                        q[i, :3] = pose_targets(final[name][None], np.zeros(1))[0, :3]
+                        m[i, 3:] = False
+                    else:
+                        m[i] = False
+            images.append(downsample(frames[k]))
+            pres.append(p0)
+            poses.append(q)
+            masks.append(m)
+            tasks.append(task_index(task.name))
+            dones.append(done)
+            eps.append(rec.index)
+            ticks.append(t)
+            seeds.append(rec.seed)
+        if progress:
+            progress(n + 1)
+    if not images:
+        raise InputError(f"demos {demos}: no successful episode with images")
+    k = len(images)
+    return ImagePool(images=np.stack(images), presence=np.asarray(pres, bool),
+                     pose=np.asarray(poses, np.float32), pose_mask=np.asarray(masks, bool),
+                     task=np.asarray(tasks, np.int64), done=np.asarray(dones, np.int8),
+                     episode=np.asarray(eps, np.int64), tick=np.asarray(ticks, np.int64),
+                     seed=np.asarray(seeds, np.int64).reshape(k))
+
+
+def image_is_heldout(seed: int) -> bool:
+    """Scene seeds held out for validation (10 %)."""
+    return seed % 10 == 7
+
+
+@dataclass
+class Examples:
+    """The controller's examples, as indices into the pool and the text table."""
+
+    image: np.ndarray  # (E,) int
+    text: np.ndarray  # (E,) int into texts
+    task: np.ndarray  # (E,) int task index of the context
+    target: np.ndarray  # (E,) int into targets
+    category: np.ndarray  # (E,) int into CATEGORIES
+    val: np.ndarray  # (E,) bool: held-out family or held-out scene
+    texts: list[str]
+    targets: list[str]
+
+
+CATEGORIES = ("exec_1", "exec_2", "exec_other", "cannot_execute", "emergency_stop",
+              "task_completed", "question", "noise")
+
+
+def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
+    """Pair images with utterances and label them from what each image shows."""
+    rng = np.random.default_rng(seed)
+    gens = {"train": UtteranceGenerator(seed, "train"), "val": UtteranceGenerator(seed + 1, "val")}
+    present = [set(np.array(OBJECTS)[row]) for row in pool.presence]
+    scene_idx = np.nonzero(pool.task == 0)[0]
+    acting_idx = np.nonzero((pool.task > 0) & (pool.done == 0))[0]
+    done_idx = np.nonzero((pool.task > 0) & (pool.done == 1))[0]
+    if len(scene_idx) == 0 or len(acting_idx) == 0 or len(done_idx) == 0:
+        raise InputError("curation: need rendered scenes and demonstration frames (done and not)")
+    texts: dict[str, int] = {}
+    targets: dict[str, int] = {}
+    rows: list[tuple[int, int, int, int, int, bool]] = []
+    cats = list(CATEGORY_WEIGHTS)
+    weights = np.array([CATEGORY_WEIGHTS[c] for c in cats])
+    while len(rows) < count:
+        cat = cats[int(rng.choice(len(cats), p=weights / weights.sum()))]
+        gen_split = "val" if rng.random() < 0.15 else "train"
+        g = gens[gen_split]
+        if cat == "task_completed":
+            done = rng.random() < 0.5
+            img = int(rng.choice(done_idx if done else acting_idx))
+            acting = TASK_LIST[pool.task[img] - 1]
+            utt_text, family = "", "check"
+            tgt = target_text("check", present[img], acting=acting, done=done)
+            category = "task_completed"
+        else:
+            is_acting = rng.random() < 0.4
+            img = int(rng.choice(acting_idx if is_acting else scene_idx))
+            acting = TASK_LIST[pool.task[img] - 1] if is_acting else None
+            if cat in ("action", "cannot_execute"):
+                if cat == "cannot_execute" and rng.random() < 0.3:
+                    u = g.impossible()
+                    category = "cannot_execute"
+                else:
+                    task = TASK_LIST[int(rng.choice(len(TASK_LIST), p=TASK_WEIGHTS))]
+                    if acting == task:
+                        task = TASK_LIST[(TASK_LIST.index(task) + 1) % len(TASK_LIST)]
+                    need = set(TASKS[task].required_objects)
+                    want_possible = cat == "action"
+                    # find an image of the same kind whose objects match the wanted outcome
+                    base = acting_idx if is_acting else scene_idx
+                    for _ in range(50):
+                        if need.issubset(present[img]) == want_possible and (
+                                acting is None or acting != task):
+                            break
+                        img = int(rng.choice(base))
+                        acting = TASK_LIST[pool.task[img] - 1] if is_acting else None
+                    if acting == task:
+                        continue
+                    old = TASKS[acting].obj if acting is not None else None
+                    u = g.act(task, switch=acting is not None and rng.random() < 0.7, old=old)
+                    ok = need.issubset(present[img])
+                    if ok:
+                        category = {"pick up the can": "exec_1",
+                                    "put the toy in the basket": "exec_2"}.get(task, "exec_other")
+                    else:
+                        category = "cannot_execute"
+            elif cat == "emergency_stop":
+                u, category = g.halt(), "emergency_stop"
+            elif cat == "question":
+                kind = str(rng.choice(["see", "is", "doing"], p=[0.4, 0.45, 0.15]))
+                obj = str(rng.choice(OBJECTS)) if kind == "is" else None
+                u, category = g.question(kind, obj), "question"
+            else:
+                u, category = g.noise(), "noise"
+            utt_text, family = u.text, u.family
+            tgt = target_text(u.intent, present[img], task=u.task, obj=u.obj, acting=acting)
+        val = (family != "check" and family_is_heldout(family)) or image_is_heldout(
+            int(pool.seed[img]))
+        t_i = texts.setdefault(utt_text, len(texts))
+        g_i = targets.setdefault(tgt, len(targets))
+        rows.append((img, t_i, task_index(acting), g_i, CATEGORIES.index(category), val))
+    arr = np.asarray(rows, dtype=np.int64)
+    return Examples(image=arr[:, 0], text=arr[:, 1], task=arr[:, 2], target=arr[:, 3],
+                    category=arr[:, 4], val=arr[:, 5].astype(bool), texts=list(texts),
+                    targets=list(targets))
+
+
+def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2500,
+                          examples: int = 60000, seed: int = 0,
+                          max_episodes: int | None = None, reuse_images: bool = False,
+                          log: Callable[[str], None] = print) -> Path:
+    """Render scenes, read demo frames, make examples, encode texts; write ``out``/.
+
+    ``reuse_images``: keep ``out/images.npz`` from an earlier run (same seed and demos) and
+    only remake the examples - for iterating on phrasing without re-rendering.
+    """
+    from vita_e.policy.progress import Progress
+    from vita_e.policy.text_encoder import shared_text_encoder
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    if reuse_images and (out / "images.npz").is_file():
+        pool = ImagePool.load(out / "images.npz")
+        log(f"reusing {out / 'images.npz'}")
+    else:
+        bar = Progress(scenes, "render scenes")
+        scene_pool = render_scenes(scenes, seed, progress=bar.update)
+        bar.close()
+        n_eps = max_episodes if max_episodes is not None else _count_episodes(demos)
+        bar = Progress(n_eps, "demo frames")
+        frame_pool = demo_frames(demos, max_episodes, progress=bar.update)
+        bar.close()
+        pool = ImagePool.concat([scene_pool, frame_pool])
+        pool.save(out / "images.npz")
+    ex = make_examples(pool, examples, seed)
+    log(f"{len(pool.images)} images ({int(np.sum(pool.task == 0))} scenes, "
+        f"{int(np.sum(pool.task > 0))} demo frames), {len(ex.image)} examples, "
+        f"{len(ex.texts)} distinct utterances, {int(ex.val.sum())} held out")
+    enc = shared_text_encoder()
+    states, mask = enc.encode(ex.texts)
+    np.savez(out / "examples.npz", image=ex.image, text=ex.text, task=ex.task, target=ex.target,
+             category=ex.category, val=ex.val, text_states=states, text_mask=mask)
+    (out / "examples.json").write_text(json.dumps(
+        {"texts": ex.texts, "targets": ex.targets, "categories": list(CATEGORIES),
+         "tasks": list(TASK_LIST), "seed": seed, "scenes": scenes, "demos": str(demos),
+         "seconds": round(time.perf_counter() - t0, 1)}, indent=0))
+    log(f"wrote {out} in {time.perf_counter() - t0:.0f} s")
+    return out
+
+
+def _count_episodes(demos: str | Path) -> int:
+    from vita_e.robot.dataset import Dataset
+
+    return len(Dataset(demos))
+
+
+__all__ = ["TASK_OF_PICK", "ImagePool", "Examples", "build_controller_data", "make_examples",
+           "render_scenes", "demo_frames", "task_index", "TASK_LIST", "CATEGORIES"]

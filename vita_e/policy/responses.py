@@ -1,0 +1,125 @@
+"""What the robot should answer: the target output for (intent, what is visible, task, done).
+
+This is the labelling rule of the data curation (paper §3.2.2), in one place.
+Outputs are word-level token lists so the decoder's vocabulary is small and closed;
+:func:`detokenize` turns pieces back into the control-language text.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+from vita_e.robot.tasks import TASKS
+
+CONTROL = ("[RES]", "[ACT]", "[INST]", "[HALT]", "[END]", "[IGN]")
+SPECIALS = ("<pad>", "<bos>", "<eos>")
+PUNCT = (",", ".", "?", ":")
+FIXED = ("basket", "plate")  # fixed to the table: cannot be picked up
+NO_SKILL = ("block", "cup")  # movable, but no task uses them
+
+TOKEN_OF_DECISION = {"respond": "[RES]", "act": "[ACT]", "halt": "[HALT]", "end": "[END]",
+                     "ignore": "[IGN]"}
+
+
+def _words(text: str) -> list[str]:
+    out: list[str] = []
+    for w in text.split():
+        tail: list[str] = []
+        while w and w[-1] in PUNCT:
+            tail.insert(0, w[-1])
+            w = w[:-1]
+        if w:
+            out.append(w)
+        out.extend(tail)
+    return out
+
+
+def _join(names: Sequence[str], last: str) -> str:
+    arts = [f"the {n}" for n in names]
+    return arts[0] if len(arts) == 1 else ", ".join(arts[:-1]) + f" {last} " + arts[-1]
+
+
+def _a_list(names: Sequence[str]) -> str:
+    arts = [f"a {n}" for n in names]
+    return arts[0] if len(arts) == 1 else ", ".join(arts[:-1]) + " and " + arts[-1]
+
+
+def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
+                obj: str | None = None, acting: str | None = None, done: bool = False) -> str:
+    """The control-language output the controller is trained to give."""
+    present = [o for o in ("can", "toy", "basket", "plate", "block", "cup") if o in set(visible)]
+    if intent == "check":  # the action loop's "is it done?" with no speech
+        return "[END] done, the task is complete." if acting and done else "[IGN]"
+    if intent == "halt":
+        return "[HALT] stopping now."
+    if intent == "noise":
+        return "[IGN]"
+    if intent == "act":
+        assert task is not None
+        missing = [o for o in TASKS[task].required_objects if o not in present]
+        if missing:
+            return f"[RES] sorry, i do not see {_join(missing, 'or')} here."
+        return f"[ACT] okay, i will {task}. [INST] {task}"
+    if intent == "impossible":
+        if obj is None:
+            return "[RES] sorry, i cannot do that."
+        if obj not in present:
+            return f"[RES] sorry, i do not see the {obj} here."
+        if obj in FIXED:
+            return f"[RES] sorry, the {obj} is fixed to the table."
+        return f"[RES] sorry, i cannot do that with the {obj}."
+    if intent == "question_see":
+        if not present:
+            return "[RES] i do not see any objects on the table."
+        return f"[RES] i can see {_a_list(present)}."
+    if intent == "question_is":
+        assert obj is not None
+        if obj in present:
+            return f"[RES] yes, there is a {obj} on the table."
+        return f"[RES] no, i do not see a {obj}."
+    if intent == "question_doing":
+        if acting:
+            return f"[RES] i am working on the task: {acting}."
+        return "[RES] i am waiting for your instructions."
+    raise ValueError(f"unknown intent {intent!r}")
+
+
+def tokenize(text: str) -> list[str]:
+    return _words(text)
+
+
+def detokenize(pieces: Iterable[str]) -> str:
+    """Join pieces as the parser should see them: no space before punctuation."""
+    out = ""
+    for p in pieces:
+        if p in PUNCT or not out:
+            out += p
+        else:
+            out += " " + p
+    return out
+
+
+def piece_text(piece: str, first: bool) -> str:
+    """The text a streamed piece adds (with its leading space)."""
+    return piece if first or piece in PUNCT else " " + piece
+
+
+def build_vocab() -> list[str]:
+    """Every token any target can contain (closed vocabulary; order is stable)."""
+    words: set[str] = set()
+    objs = ("can", "toy", "basket", "plate", "block", "cup")
+    samples = [target_text("halt", ()), target_text("check", (), acting="x", done=True),
+               target_text("question_see", ()), target_text("question_doing", ()),
+               target_text("impossible", ()),
+               target_text("question_see", objs)]
+    for o in objs:
+        samples += [target_text("question_is", (), obj=o), target_text("question_is", (o,), obj=o),
+                    target_text("impossible", (), obj=o), target_text("impossible", (o,), obj=o),
+                    target_text("act", (), task="put the toy in the basket"),
+                    target_text("act", (), task="put the can on the plate")]
+    for t in TASKS:
+        samples += [target_text("act", objs, task=t),
+                    target_text("question_doing", (), acting=t)]
+    for s in samples:
+        words.update(tokenize(s))
+    return list(SPECIALS) + list(CONTROL) + sorted(words - set(CONTROL))
