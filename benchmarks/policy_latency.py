@@ -75,10 +75,11 @@ def main() -> None:
         cond = ctrl.condition(image, "pick up the can")
         with torch.no_grad():  # baseline: the hidden states re-encoded at every step
             mem, pad = cond.memory.unsqueeze(0).float(), cond.pad.unsqueeze(0)
+            objs = cond.objects.unsqueeze(0)
             s = torch.from_numpy(expert.norm.state(state.astype(np.float32))).unsqueeze(0)
             x = torch.randn(1, net.cfg.horizon, net.cfg.action_dim)
             for k in range(EULER_STEPS):
-                x = x + net(x, torch.full((1,), k / EULER_STEPS), s, mem, pad) / EULER_STEPS
+                x = x + net(x, torch.full((1,), k / EULER_STEPS), s, mem, pad, objs) / EULER_STEPS
         t2 = time.perf_counter()
         if i >= 3:
             ours.append(t1 - t0)

@@ -90,7 +90,7 @@ def test_shipped_controller_known_decisions(controller) -> None:
     assert parse(controller.generate(
         ControllerInput(full, "honey, did you feed the cat?"))).decision == "ignore"
     seen = parse(controller.generate(ControllerInput(no_can, "what do you see?"))).speech
-    assert "toy" in seen and "basket" in seen and "can" not in seen.split()
+    assert "a toy" in seen and "a basket" in seen and "a can" not in seen
 
 
 def test_controller_streams_and_can_be_cancelled(controller) -> None:
@@ -121,6 +121,14 @@ def test_bad_inputs_are_clear_errors(controller, expert, tmp_path: Path) -> None
     bad.write_bytes(b"not a checkpoint")
     with pytest.raises(InputError, match="not a readable checkpoint"):
         TorchController.load(bad)
+    from vita_e.policy.checkpoint import save_checkpoint
+
+    wrong = save_checkpoint(tmp_path / "wrong.pt", "controller",
+                            controller.cfg.to_dict(), {"x": torch.zeros(1)})
+    with pytest.raises(InputError, match="weights do not fit"):
+        TorchController.load(wrong)
+    with pytest.raises(InputError, match="holds a 'controller' model"):
+        type(expert).load(wrong)
     with pytest.raises(InputError, match=r"shape \(64, 64, 3\)"):
         controller.generate(ControllerInput(np.zeros((64, 64, 3), np.uint8), "stop"))
     with pytest.raises(InputError, match="unknown task"):

@@ -23,7 +23,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from vita_e.errors import InputError
-from vita_e.policy.checkpoint import load_checkpoint
+from vita_e.policy.checkpoint import load_checkpoint, load_weights
 
 DEFAULT_CHECKPOINT = Path(__file__).parent / "checkpoints" / "expert.pt"
 EULER_STEPS = 4
@@ -39,6 +39,7 @@ class ExpertConfig:
     heads: int = 4
     layers: int = 6
     cond_dim: int = 128
+    object_dim: int = 12
 
     def to_dict(self) -> dict[str, int]:
         return dict(self.__dict__)
@@ -105,6 +106,7 @@ class FlowDiT(nn.Module):
         self.state_in = nn.Linear(cfg.state_dim, d)
         self.pos = nn.Parameter(torch.randn(1, cfg.horizon + 1, d) * 0.02)
         self.cond_in = nn.Sequential(nn.LayerNorm(cfg.cond_dim), nn.Linear(cfg.cond_dim, d))
+        self.objects_in = nn.Sequential(nn.Linear(cfg.object_dim, d), nn.GELU(), nn.Linear(d, d))
         self.time = nn.Sequential(nn.Linear(d, d), nn.SiLU(), nn.Linear(d, d))
         self.blocks = nn.ModuleList(DiTBlock(d, cfg.heads, cross=i % 2 == 0)
                                     for i in range(cfg.layers))
@@ -113,18 +115,21 @@ class FlowDiT(nn.Module):
         nn.init.zeros_(self.out.weight)
         nn.init.zeros_(self.out.bias)
 
-    def encode_memory(self, mem: torch.Tensor, pad: torch.Tensor) -> tuple[list, torch.Tensor]:
+    def encode_memory(self, mem: torch.Tensor, pad: torch.Tensor, objects: torch.Tensor
+                      ) -> tuple[list, torch.Tensor]:
         """Keys/values of the hidden states for every cross block (once per chunk)."""
-        m = self.cond_in(mem)
+        m = torch.cat([self.cond_in(mem), self.objects_in(objects)], dim=1)
+        pad = torch.cat([pad, torch.zeros(pad.shape[0], objects.shape[1], dtype=torch.bool)], 1)
         kvs = [blk.memory_kv(m) if blk.cross else None for blk in self.blocks]
         bias = torch.zeros(pad.shape, dtype=m.dtype).masked_fill(pad, float("-inf"))
         return kvs, bias[:, None, None, :]
 
     def forward(self, x_t: torch.Tensor, tau: torch.Tensor, state: torch.Tensor,
                 mem: torch.Tensor | None = None, pad: torch.Tensor | None = None,
+                objects: torch.Tensor | None = None,
                 encoded: tuple[list, torch.Tensor] | None = None) -> torch.Tensor:
         """Velocity (B, H, A) for noisy normalised actions ``x_t`` at flow time ``tau`` (B,)."""
-        kvs, bias = encoded if encoded is not None else self.encode_memory(mem, pad)
+        kvs, bias = encoded if encoded is not None else self.encode_memory(mem, pad, objects)
         c = self.time(_time_embedding(tau, self.cfg.dim))
         x = torch.cat([self.state_in(state).unsqueeze(1), self.act_in(x_t)], dim=1) + self.pos
         for blk, kv in zip(self.blocks, kvs, strict=True):
@@ -184,9 +189,13 @@ class FlowMatchingExpert:
 
     @classmethod
     def load(cls, path: str | Path | None = None, seed: int = 0) -> FlowMatchingExpert:
-        ckpt = load_checkpoint(path or DEFAULT_CHECKPOINT, kind="expert")
-        net = FlowDiT(ExpertConfig(**ckpt["config"]))
-        net.load_state_dict(ckpt["model"])
+        path = path or DEFAULT_CHECKPOINT
+        ckpt = load_checkpoint(path, kind="expert")
+        try:
+            net = FlowDiT(ExpertConfig(**ckpt["config"]))
+        except TypeError as exc:
+            raise InputError(f"checkpoint {path}: config does not fit this model ({exc})") from None
+        load_weights(net, ckpt, path)
         return cls(net, Normaliser.from_dict(ckpt["normaliser"]), seed)
 
     @torch.no_grad()
@@ -201,7 +210,7 @@ class FlowMatchingExpert:
         s = torch.from_numpy(self.norm.state(state)).unsqueeze(0).float()
         cfg = self.net.cfg
         x = torch.randn(1, cfg.horizon, cfg.action_dim, generator=self.generator)
-        encoded = self.net.encode_memory(mem, pad)
+        encoded = self.net.encode_memory(mem, pad, condition.objects.unsqueeze(0).float())
         dt = 1.0 / EULER_STEPS
         for k in range(EULER_STEPS):
             if should_stop is not None and should_stop():

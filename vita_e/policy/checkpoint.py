@@ -49,3 +49,15 @@ def load_checkpoint(path: str | Path, kind: str) -> dict[str, Any]:
         raise InputError(f"checkpoint {path}: format version {ckpt.get('version')}, "
                          f"this vita-e reads {VERSION}")
     return ckpt
+
+
+def load_weights(module: torch.nn.Module, ckpt: dict[str, Any], path: str | Path) -> None:
+    """``module.load_state_dict`` with a one-line error when the shapes or names differ
+    (a checkpoint from another version of the architecture)."""
+    try:
+        module.load_state_dict(ckpt["model"])
+    except (RuntimeError, KeyError) as exc:
+        first = str(exc).strip().splitlines()
+        detail = first[1].strip() if len(first) > 1 else (first[0] if first else "")
+        raise InputError(f"checkpoint {path}: weights do not fit this model "
+                         f"({detail[:100]}); retrain it") from None

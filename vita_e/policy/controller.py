@@ -24,7 +24,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from vita_e.policy.checkpoint import load_checkpoint
+from vita_e.policy.checkpoint import load_checkpoint, load_weights
 from vita_e.policy.protocols import ControllerInput
 from vita_e.policy.responses import piece_text
 from vita_e.policy.text_encoder import DIM as TEXT_DIM
@@ -60,6 +60,7 @@ class Condition:
 
     memory: torch.Tensor  # (M, dim)
     pad: torch.Tensor  # (M,) bool, True where padding
+    objects: torch.Tensor  # (6, 12): the slots' read-out - pose (5), presence, object one-hot
 
 
 class ControllerNet(nn.Module):
@@ -128,9 +129,10 @@ class TorchController:
 
     @classmethod
     def load(cls, path: str | Path | None = None, **kw: object) -> TorchController:
-        ckpt = load_checkpoint(path or DEFAULT_CHECKPOINT, kind="controller")
+        path = path or DEFAULT_CHECKPOINT
+        ckpt = load_checkpoint(path, kind="controller")
         net = ControllerNet(ControllerConfig.from_dict(ckpt["config"]))
-        net.load_state_dict(ckpt["model"])
+        load_weights(net, ckpt, path)
         return cls(net, **kw)  # type: ignore[arg-type]
 
     # ---- inputs ------------------------------------------------------------------
@@ -188,15 +190,23 @@ class TorchController:
         return "".join(self.stream(inp))
 
     def condition(self, image: np.ndarray, instruction: str) -> Condition:
-        mem, pad, _ = self._memory(image, instruction, instruction)
+        mem, pad, v = self._memory(image, instruction, instruction)
         keep = condition_index(mem.shape[1])
-        return Condition(memory=mem[0, keep], pad=pad[0, keep])
+        return Condition(memory=mem[0, keep], pad=pad[0, keep], objects=object_readout(v)[0])
 
     @torch.no_grad()
     def perceive(self, image: np.ndarray) -> dict[str, np.ndarray]:
         """The vision encoder's own readout (presence probability, pose) - for diagnostics."""
         v = self.net.vision(torch.from_numpy(downsample(image)).unsqueeze(0))
         return {"presence": torch.sigmoid(v["presence"][0]).numpy(), "pose": v["pose"][0].numpy()}
+
+
+def object_readout(v: dict[str, torch.Tensor]) -> torch.Tensor:
+    """(B, 6, 12): each slot's decoded pose, presence probability and which object it is -
+    the low-dimensional part of the hidden state, so the expert need not re-learn decoding."""
+    b, n, _ = v["pose"].shape
+    ids = torch.eye(n).expand(b, n, n)
+    return torch.cat([v["pose"], torch.sigmoid(v["presence"]).unsqueeze(-1), ids], dim=-1)
 
 
 def condition_index(m: int) -> torch.Tensor:
@@ -208,22 +218,25 @@ def condition_index(m: int) -> torch.Tensor:
 def memory_batch(net: ControllerNet, images: np.ndarray, text_states: np.ndarray,
                  text_mask: np.ndarray, tasks: np.ndarray, batch: int = 256,
                  for_expert: bool = False,
-                 progress: Callable[[int], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Hidden states for many (112x112 image, text, task) rows, as float16 arrays."""
-    mems, pads = [], []
+                 progress: Callable[[int], None] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Hidden states for many (112x112 image, text, task) rows, as float16 arrays, and the
+    object read-outs (float32)."""
+    mems, pads, objs = [], [], []
     net.eval()
     with torch.no_grad():
         for i in range(0, len(images), batch):
-            m, p, _ = net.memory(torch.from_numpy(images[i:i + batch]),
+            m, p, v = net.memory(torch.from_numpy(images[i:i + batch]),
                                  torch.from_numpy(text_states[i:i + batch].astype(np.float32)),
                                  torch.from_numpy(text_mask[i:i + batch]),
                                  torch.from_numpy(tasks[i:i + batch]))
             keep = condition_index(m.shape[1]) if for_expert else torch.arange(m.shape[1])
             mems.append(m[:, keep].numpy().astype(np.float16))
             pads.append(p[:, keep].numpy())
+            objs.append(object_readout(v).numpy())
             if progress:
                 progress(min(i + batch, len(images)))
-    return np.concatenate(mems), np.concatenate(pads)
+    return np.concatenate(mems), np.concatenate(pads), np.concatenate(objs)
 
 
 __all__ = ["ControllerConfig", "ControllerNet", "TorchController", "Condition", "MAX_TOKENS",

@@ -28,7 +28,7 @@ STATE_OFFSETS = 4  # a sample's state may be up to 3 ticks after its image
 
 @dataclass(frozen=True)
 class ExpertTrainConfig:
-    steps: int = 3000
+    steps: int = 4000
     batch: int = 128
     lr: float = 4e-4
     weight_decay: float = 1e-4
@@ -43,6 +43,7 @@ class ExpertTrainConfig:
 class ExpertData:
     memory: np.ndarray  # (F, M, D) float16: controller hidden states per image
     pad: np.ndarray  # (F, M) bool
+    objects: np.ndarray  # (F, 6, 12) float32: the slots' read-out
     states: np.ndarray  # (S, 8) float32 per sample
     chunks: np.ndarray  # (S, H, 8) float32 per sample, absolute
     frame: np.ndarray  # (S,) int -> memory row
@@ -92,13 +93,13 @@ def build_expert_data(demos: str | Path, controller, max_episodes: int | None = 
     ts = np.stack([instr_cache[t][0] for t in texts])
     tm = np.stack([instr_cache[t][1] for t in texts])
     bar = Progress(len(images), "controller hidden states")
-    mem, pad = memory_batch(controller.net, np.stack(images), ts, tm,
+    mem, pad, objs = memory_batch(controller.net, np.stack(images), ts, tm,
                             np.asarray(tasks, np.int64), progress=bar.update,
                             for_expert=True)
     bar.close()
     log(f"expert data: {len(images)} images, {len(states)} samples "
         f"({int(np.sum(val))} held out)")
-    return ExpertData(memory=mem, pad=pad, states=np.asarray(states, np.float32),
+    return ExpertData(memory=mem, pad=pad, objects=objs, states=np.asarray(states, np.float32),
                       chunks=np.asarray(chunks, np.float32), frame=np.asarray(frame, np.int64),
                       val=np.asarray(val, bool))
 
@@ -120,10 +121,11 @@ def flow_loss(net: FlowDiT, norm: Normaliser, data: ExpertData, rows: np.ndarray
     f = data.frame[rows]
     mem = torch.from_numpy(data.memory[f].astype(np.float32))
     pad = torch.from_numpy(data.pad[f])
+    objs = torch.from_numpy(data.objects[f])
     eps = torch.randn(x1.shape, generator=gen)
     tau = sample_tau(len(rows), gen)
     xt = tau[:, None, None] * x1 + (1 - tau[:, None, None]) * eps
-    v = net(xt, tau, s, mem, pad)
+    v = net(xt, tau, s, mem, pad, objs)
     return ((v - (x1 - eps)) ** 2).mean()
 
 
