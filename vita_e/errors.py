@@ -12,3 +12,10 @@ class InputError(Exception):
 
     def __init__(self, message: str) -> None:
         super().__init__(" ".join(message.split()))
+
+
+def positive(value: int, flag: str, upper: int = 1_000_000) -> int:
+    """A count from the command line: 1..upper, else an :class:`InputError` naming the flag."""
+    if not 1 <= value <= upper:
+        raise InputError(f"{flag} {value}: must be between 1 and {upper}")
+    return value

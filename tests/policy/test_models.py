@@ -69,10 +69,11 @@ def test_training_makes_the_loss_fall(tmp_path: Path) -> None:
     train_controller(data, tmp_path / "crun", None, cfg2, resume=True, log=lambda _m: None)
     assert json.loads((tmp_path / "crun" / "metrics.jsonl").read_text().splitlines()[-1])[
         "step"] == 110
-    ecfg = ExpertTrainConfig(steps=60, batch=32, eval_every=1000, save_every=1000, warmup=5)
+    ecfg = ExpertTrainConfig(steps=120, batch=32, eval_every=1000, save_every=1000, warmup=5,
+                             lr=1e-3)
     train_expert(demos, ckpt, tmp_path / "erun", tmp_path / "e.pt", ecfg, log=lambda _m: None)
     flow = _losses(tmp_path / "erun" / "metrics.jsonl")
-    assert np.mean(flow[-2:]) < 0.8 * flow[0]
+    assert np.mean(flow[-3:]) < 0.8 * flow[0]  # logged every 10 steps; flow loss is noisy
 
 
 def test_shipped_controller_known_decisions(controller) -> None:

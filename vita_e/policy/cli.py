@@ -12,12 +12,7 @@ import sys
 from pathlib import Path
 
 from vita_e.errors import InputError
-
-
-def _positive(value: int, flag: str, upper: int = 10_000_000) -> int:
-    if not 1 <= value <= upper:
-        raise InputError(f"{flag} {value}: must be between 1 and {upper}")
-    return value
+from vita_e.errors import positive as _positive
 
 
 def _log(msg: str) -> None:

@@ -15,12 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from vita_e.errors import InputError
-
-
-def _positive(value: int, flag: str, upper: int = 1_000_000) -> int:
-    if not 1 <= value <= upper:
-        raise InputError(f"{flag} {value}: must be between 1 and {upper}")
-    return value
+from vita_e.errors import positive as _positive
 
 
 def _size(value: int, flag: str) -> tuple[int, int]:
