@@ -117,7 +117,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     q.add_argument("--run", default="runs/expert")
     q.add_argument("--out", default="vita_e/policy/checkpoints/expert.pt")
-    q.add_argument("--steps", type=int, default=4000)
+    q.add_argument("--steps", type=int, default=8000)
     q.add_argument("--max-episodes", type=int, default=None)
     q.add_argument("--seed", type=int, default=0)
     q.add_argument("--resume", action="store_true")

@@ -28,7 +28,7 @@ STATE_OFFSETS = 4  # a sample's state may be up to 3 ticks after its image
 
 @dataclass(frozen=True)
 class ExpertTrainConfig:
-    steps: int = 4000
+    steps: int = 8000
     batch: int = 128
     lr: float = 4e-4
     weight_decay: float = 1e-4
