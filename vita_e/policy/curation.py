@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from vita_e.errors import InputError
-from vita_e.policy.phrasing import TASK_OF_PICK, UtteranceGenerator, family_is_heldout
+from vita_e.policy.phrasing import UtteranceGenerator, family_is_heldout
 from vita_e.policy.responses import target_text
 from vita_e.policy.vision import OBJECTS, downsample, pose_targets
 from vita_e.robot.scene import (
@@ -160,9 +160,8 @@ def demo_frames(demos: str | Path, max_episodes: int | None = None,
         adr = 0
         for o in rec.scene.objects:
             if CATALOGUE[o.name].movable:
-                final[o.name] = rec_final = arr["final_qpos"][adr:adr + 3]
+                final[o.name] = arr["final_qpos"][adr:adr + 3]
                 adr += 7
-                del rec_final
         grasp = np.nonzero(arr["action"][:, 7] > 0.5)[0]
         grasp_tick = int(grasp[0]) if len(grasp) else rec.num_steps
         success_tick = rec.num_steps - 11
@@ -359,5 +358,5 @@ def _count_episodes(demos: str | Path) -> int:
     return len(Dataset(demos))
 
 
-__all__ = ["TASK_OF_PICK", "ImagePool", "Examples", "build_controller_data", "make_examples",
+__all__ = ["ImagePool", "Examples", "build_controller_data", "make_examples",
            "render_scenes", "demo_frames", "task_index", "TASK_LIST", "CATEGORIES"]
