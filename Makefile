@@ -15,14 +15,17 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
-# The main job. Until the end-to-end demo lands it is the exhaustive verification of the spec.
+# The main job: one narrated session with the shipped models in the MuJoCo scene (question,
+# action, question while acting, switch with retraction, stop, a task to [END]); writes the
+# camera video, the timeline picture, the trace and the record under runs/demo/.
 run: $(STAMP)
-	$(BIN)/vita-e verify
+	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e demo --out runs/demo
 
 test: $(STAMP)
 	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/python -m pytest
 
-verify: run
+verify: $(STAMP)
+	$(BIN)/vita-e verify
 
 lint: $(STAMP)
 	$(BIN)/ruff check vita_e tests benchmarks

@@ -19,6 +19,7 @@ _COMMAND_MODULES: tuple[str, ...] = (
     "vita_e.fsm.cli",
     "vita_e.robot.cli",
     "vita_e.policy.cli",
+    "vita_e.scenario.cli",
 )
 
 

@@ -1,0 +1,186 @@
+"""The runtime under the real-time clock with both real models inferring, on this CPU.
+
+1. Workers: two controller calls back to back vs at once on two threads vs two
+   processes (torch 1 thread each): does inference of the two models truly overlap?
+2. The 20 Hz loop while both models infer (a question answered during an action, a
+   stop, a switch): missed deadlines (a tick whose work overran the period, or that
+   started a period late) and tick jitter (start lateness, p50 / p99 / max).
+3. Latency: stop (utterance -> commanded stop) against the controller's own decision
+   latency + 1 tick; the e-stop input (model-free) in ticks; the voice answer while
+   acting against the idle voice answer (ratio).
+
+    MUJOCO_GL=egl python benchmarks/realtime_runtime.py [--trials 5] [--json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import statistics
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+TEXTS = [f"could you tell me what you see {i}" for i in range(64)]
+
+
+def _controller_calls(n: int, offset: int) -> float:
+    import torch
+
+    from vita_e.policy.controller import TorchController
+    from vita_e.policy.protocols import ControllerInput
+
+    torch.set_num_threads(1)
+    ctrl = TorchController.load()
+    image = np.zeros((224, 224, 3), np.uint8)
+    ctrl.generate(ControllerInput(image, "warm up"))
+    t0 = time.perf_counter()
+    for i in range(n):
+        ctrl.generate(ControllerInput(image, TEXTS[(offset + i) % len(TEXTS)]))
+    return time.perf_counter() - t0
+
+
+def _proc(args: tuple[int, int, object]) -> float:
+    n, offset, barrier = args
+    return _controller_calls(n, offset)
+
+
+def overlap(n: int = 20) -> dict[str, float]:
+    import torch
+
+    from vita_e.policy.controller import TorchController
+    from vita_e.policy.protocols import ControllerInput
+
+    torch.set_num_threads(1)
+    ctrls = [TorchController.load(threads=1) for _ in range(2)]
+    image = np.zeros((224, 224, 3), np.uint8)
+    for c in ctrls:
+        c.generate(ControllerInput(image, "warm up"))
+
+    def run(c, offset):
+        for i in range(n):
+            c.generate(ControllerInput(image, TEXTS[(offset + i) % len(TEXTS)]))
+
+    t0 = time.perf_counter()
+    run(ctrls[0], 0)
+    run(ctrls[1], 32)
+    serial = time.perf_counter() - t0
+    threads = [threading.Thread(target=run, args=(c, 32 * k)) for k, c in enumerate(ctrls)]
+    t0 = time.perf_counter()
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    threaded = time.perf_counter() - t0
+    with mp.get_context("spawn").Pool(2) as pool:
+        per_proc = pool.map(_proc, [(n, 0, None), (n, 32, None)])
+    return {"serial_s": serial, "threads_s": threaded, "threads_speedup": serial / threaded,
+            "process_each_s": max(per_proc), "process_speedup": serial / max(per_proc)}
+
+
+def realtime(trials: int) -> dict[str, object]:
+    from vita_e.fsm import events as ev
+    from vita_e.runtime import RuntimeConfig
+    from vita_e.scenario.runner import ScenarioSession, load_models
+    from vita_e.scenario.schema import load_scenario
+
+    scn_dir = ROOT / "spec" / "scenarios"
+    names = ["concurrency.yaml", "emergency_stop_during_action.yaml",
+             "action_switching_can_to_toy.yaml", "estop_input.yaml"]
+    session = ScenarioSession(load_models(threads=1), RuntimeConfig(clock="real"))
+    lateness, duration, missed, ticks = [], [], 0, 0
+    stop, ctrl_decision, estop_ticks, voice_idle, voice_acting = [], [], [], [], []
+    successes: dict[str, list[bool]] = {}
+    try:
+        for name in names:
+            scn = load_scenario(scn_dir / name)
+            for seed in range(trials):
+                r = session.run(scn, seed, picture=False)
+                rec = r.record
+                successes.setdefault(scn.name, []).append(r.success)
+                period = rec.period
+                for s in rec.ticks[2:]:
+                    lateness.append(s.lateness)
+                    duration.append(s.duration)
+                    missed += s.lateness > period or s.duration > period
+                    ticks += 1
+                for inp in rec.inputs:
+                    if inp.kind == "estop":
+                        h = [c.tick for c in rec.commands
+                             if isinstance(c.item, ev.Halt) and c.item.category == 0]
+                        estop_ticks.append(h[0] - inp.tick if h else float("inf"))
+                        continue
+                    d = rec.decided(inp.uid or -1)
+                    if d is None:
+                        continue
+                    if d.outcome == "halted":
+                        h = [c.t for c in rec.commands if isinstance(c.item, ev.Halt) and c.t >= inp.t]
+                        first = next(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
+                                     and e.item.turn == d.turn)
+                        stop.append(h[0] - inp.t)
+                        ctrl_decision.append(first - inp.t)  # [HALT] is its first piece
+                    speaks = [c.t for c in rec.commands if isinstance(c.item, ev.Speak)
+                              and c.item.turn == d.turn]
+                    if d.outcome == "answered" and speaks:
+                        acting = any(t <= inp.t for _, _, t in rec.loops.values())
+                        (voice_acting if acting else voice_idle).append(speaks[0] - inp.t)
+    finally:
+        session.close()
+    lat = np.asarray(lateness)
+    return {
+        "ticks": ticks, "missed_deadlines": missed,
+        "lateness_ms": {"p50": float(np.percentile(lat, 50) * 1e3),
+                        "p99": float(np.percentile(lat, 99) * 1e3), "max": float(lat.max() * 1e3)},
+        "tick_work_ms": {"p50": float(np.median(duration) * 1e3),
+                         "p99": float(np.percentile(duration, 99) * 1e3)},
+        "stop_s": stop, "stop_decision_s": ctrl_decision,
+        "stop_within_decision_plus_tick": all(
+            s <= d + 0.05 + 1e-6 for s, d in zip(stop, ctrl_decision, strict=True)),
+        "estop_ticks": estop_ticks,
+        "voice_idle_s": voice_idle, "voice_acting_s": voice_acting,
+        "voice_ratio": (statistics.median(voice_acting) / statistics.median(voice_idle)
+                        if voice_idle and voice_acting else None),
+        "success": {k: f"{sum(v)}/{len(v)}" for k, v in successes.items()},
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--trials", type=int, default=5)
+    ap.add_argument("--calls", type=int, default=20)
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    ov = overlap(args.calls)
+    rt = realtime(args.trials)
+    if args.json:
+        print(json.dumps({"overlap": ov, "realtime": rt}))
+        return
+    med = statistics.median
+    print(f"workers ({args.calls} controller calls per model, torch 1 thread each)")
+    print(f"  back to back {ov['serial_s']:.2f} s | two threads {ov['threads_s']:.2f} s "
+          f"(speed-up {ov['threads_speedup']:.2f}x) | two processes {ov['process_each_s']:.2f} s "
+          f"(speed-up {ov['process_speedup']:.2f}x)")
+    print(f"real-time loop over {rt['ticks']} ticks ({args.trials} trials x 4 scenarios)")
+    print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}")
+    lm = rt["lateness_ms"]
+    print(f"  tick start lateness p50 {lm['p50']:.2f} ms, p99 {lm['p99']:.2f} ms, max {lm['max']:.2f} ms")
+    tw = rt["tick_work_ms"]
+    print(f"  tick work p50 {tw['p50']:.2f} ms, p99 {tw['p99']:.2f} ms (period 50 ms)")
+    if rt["stop_s"]:
+        print(f"  stop latency median {med(rt['stop_s']) * 1e3:.0f} ms vs the controller's decision "
+              f"{med(rt['stop_decision_s']) * 1e3:.0f} ms; every stop <= decision + 1 tick: "
+              f"{rt['stop_within_decision_plus_tick']}")
+    if rt["estop_ticks"]:
+        print(f"  e-stop input -> category-0 stop: max {max(rt['estop_ticks'])} tick(s)")
+    if rt["voice_ratio"] is not None:
+        print(f"  voice answer idle median {med(rt['voice_idle_s']) * 1e3:.0f} ms, while acting "
+              f"{med(rt['voice_acting_s']) * 1e3:.0f} ms: ratio {rt['voice_ratio']:.2f}x")
+    print(f"  scenario successes: {rt['success']}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,107 @@
+"""Runtime test doubles (named as such) and a small-camera robot.
+
+The models are scripted (the runtime is under test, not the models); the robot
+is the real MuJoCo simulation.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from collections.abc import Callable, Iterator
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from vita_e.policy.protocols import ControllerInput  # noqa: E402
+from vita_e.policy.scripted import ScriptedController  # noqa: E402
+from vita_e.robot.scene import CameraConfig, make_scene  # noqa: E402
+from vita_e.robot.sim import MujocoRobot, RobotConfig  # noqa: E402
+from vita_e.runtime import ModelInstance  # noqa: E402
+
+SMALL = RobotConfig(cameras=CameraConfig(front_size=(32, 32)))
+
+REPLIES = {
+    "what do you see": "[RES] I can see a can, a toy and a basket on the table today.",
+    "pick up the can": "[ACT] Okay, I will pick up the can. [INST] pick up the can",
+    "put the toy in the basket": "[ACT] Okay. [INST] put the toy in the basket",
+    "stop": "[HALT] Stopping now.",
+    "noise": "[IGN]",
+    "what are you doing": "[RES] I am picking up the can.",
+}
+
+
+class DriftExpert:
+    """Test double: a chunk that moves joint 1 steadily away from the current state."""
+
+    chunk_size = 16
+
+    def __init__(self, speed: float = 0.01, delay_s: float = 0.0) -> None:
+        self.speed = speed
+        self.delay_s = delay_s  # wall time per chunk (real-clock tests)
+        self.calls = 0
+
+    def act(self, condition: object, state: np.ndarray,
+            should_stop: Callable[[], bool] | None = None) -> np.ndarray | None:
+        self.calls += 1
+        if self.delay_s:
+            time.sleep(self.delay_s)
+        if should_stop is not None and should_stop():
+            return None
+        base = np.concatenate([np.asarray(state, np.float32)[:7], [1.0]]).astype(np.float32)
+        out = np.repeat(base[None], self.chunk_size, axis=0)
+        out[:, 1] += self.speed * np.arange(1, self.chunk_size + 1)
+        return out
+
+
+class SlowController(ScriptedController):
+    """Test double: a scripted controller that takes ``piece_s`` wall seconds per piece."""
+
+    def __init__(self, replies, piece_s: float = 0.02, **kw) -> None:
+        super().__init__(replies, **kw)
+        self.piece_s = piece_s
+        self.pieces_out: dict[str, int] = {}
+
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        for piece in super().stream(inp):
+            time.sleep(self.piece_s)
+            self.pieces_out[inp.text] = self.pieces_out.get(inp.text, 0) + 1
+            yield piece
+
+
+class RaisingController(ScriptedController):
+    """Test double: raises on the text ``boom`` (a crashing model)."""
+
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        if inp.text == "boom":
+            raise RuntimeError("model crashed")
+        yield from super().stream(inp)
+
+
+class BlockingController(ScriptedController):
+    """Test double: hangs on ``hang`` until released (a model stuck past its deadline)."""
+
+    def __init__(self, replies, **kw) -> None:
+        super().__init__(replies, **kw)
+        self.release = threading.Event()
+
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        if inp.text == "hang":
+            self.release.wait(5.0)
+        yield from super().stream(inp)
+
+
+def scripted_models(controller_cls=ScriptedController, expert_cls=DriftExpert, **kw
+                    ) -> tuple[ModelInstance, ModelInstance]:
+    return tuple(ModelInstance(controller_cls(dict(REPLIES), **kw), expert_cls())  # type: ignore[return-value]
+                 for _ in range(2))
+
+
+@pytest.fixture
+def robot() -> MujocoRobot:
+    r = MujocoRobot(make_scene(["can", "toy", "basket"], seed=1), config=SMALL)
+    yield r
+    r.close()

@@ -1,0 +1,86 @@
+"""The runtime under the real-time clock: worker threads, a fixed-rate loop that never
+waits for a model, cancellation within one piece, and a hung model."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from tests.runtime.conftest import REPLIES, BlockingController, DriftExpert, SlowController
+from vita_e.fsm import events as ev
+from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
+
+REAL = RuntimeConfig(clock="real")
+
+
+def _overlap(a: dict, b: dict) -> float:
+    return min(a["end"], b["end"]) - max(a["start"], b["start"])
+
+
+def test_both_models_infer_at_once_while_the_loop_keeps_its_rate(robot) -> None:
+    models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.006),
+                                 DriftExpert(delay_s=0.03)) for _ in range(2))
+    with Runtime(models, robot, config=REAL) as rt:
+        rt.say("pick up the can")
+        rt.run_for(0.6)
+        for _ in range(3):
+            rt.say("what do you see")
+            rt.run_for(0.4)
+    chunks = [c for c in rt.record.calls if c["kind"] == "chunk"]
+    turns = [c for c in rt.record.calls if c["kind"] == "turn" and c["start"] > 0.5]
+    assert chunks and turns
+    assert {c["model"] for c in chunks} != {t["model"] for t in turns}
+    assert any(_overlap(c, t) > 0.01 for c in chunks for t in turns)  # truly concurrent
+    ticks = rt.record.ticks[5:]
+    late = np.array([s.lateness for s in ticks])
+    work = np.array([s.duration for s in ticks])
+    assert len(ticks) > 30
+    # the loop never waits for a model: a tick's own work stays far below a 30 ms chunk
+    # call (bounds generous for a loaded machine; the benchmark measures the real jitter)
+    assert np.median(work) < 0.015 and np.percentile(late, 90) < 0.02
+
+
+def test_a_cancelled_inference_stops_within_one_piece(robot) -> None:
+    slow = SlowController(dict(REPLIES), piece_s=0.03)
+    models = (ModelInstance(slow, DriftExpert()), ModelInstance(SlowController(dict(REPLIES)),
+                                                                  DriftExpert()))
+    stamps: list[float] = []
+    inner = slow.stream
+
+    def stamped(inp):
+        for piece in inner(inp):
+            stamps.append(time.perf_counter())
+            yield piece
+
+    slow.stream = stamped  # type: ignore[method-assign]
+    with Runtime(models, robot, config=REAL) as rt:
+        rt.say("pick up the can")  # [ACT] is decided only once [INST] is complete
+        rt.run_for(0.1)
+        t_cancel = time.perf_counter()
+        rt.press_estop()
+        rt.run_for(0.5)
+    cancel = [c for c in rt.record.commands if isinstance(c.item, ev.CancelInference)]
+    assert cancel
+    after = [s for s in stamps if s > t_cancel + rt.period]  # the cancel lands at the next tick
+    assert len(after) <= 1, f"{len(after)} pieces after the cancel"
+    assert 0 < len(stamps) < 13  # the reply has 13 pieces; it did not run to the end
+
+
+def test_a_hung_model_is_declared_faulty_by_the_deadline_and_nothing_waits_for_it(robot) -> None:
+    hung = BlockingController(dict(REPLIES))
+    models = (ModelInstance(hung, DriftExpert()),
+              ModelInstance(SlowController(dict(REPLIES), piece_s=0.001), DriftExpert()))
+    try:
+        with Runtime(models, robot, config=REAL) as rt:
+            rt.say("hang")
+            rt.run_for(0.5)
+            faults = [c.item for c in rt.record.commands if isinstance(c.item, ev.FaultRecorded)]
+            assert faults and faults[0].model == "I" and "deadline" in faults[0].reason
+            assert rt.core.view()["roles"]["II"] == "active"
+            rt.say("what do you see")  # the healthy model serves
+            rt.run_for(0.5)
+            speaks = [c.item for c in rt.record.commands if isinstance(c.item, ev.Speak)]
+            assert speaks and speaks[-1].model == "II"
+    finally:
+        hung.release.set()

@@ -1,0 +1,63 @@
+"""The two clocks the same runtime loop runs under.
+
+:class:`SimClock` is virtual time: it moves only when the loop advances it, so a
+run is deterministic (model latency is what the latency model declares).
+:class:`RealClock` is wall time: the loop sleeps to each tick's deadline and
+workers run for as long as they really take.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Protocol
+
+
+class Clock(Protocol):
+    realtime: bool
+
+    def now(self) -> float:
+        """Seconds since the run started."""
+        ...
+
+    def wait_until(self, t: float) -> float:
+        """Return once ``now() >= t`` (virtual time jumps there); returns ``now()``."""
+        ...
+
+
+class SimClock:
+    """Deterministic virtual time, advanced by the runtime loop only."""
+
+    realtime = False
+
+    def __init__(self) -> None:
+        self._t = 0.0
+
+    def now(self) -> float:
+        return self._t
+
+    def wait_until(self, t: float) -> float:
+        if t > self._t:
+            self._t = t
+        return self._t
+
+
+class RealClock:
+    """Wall time from ``time.perf_counter``; sleeps coarsely, then spins the last 2 ms."""
+
+    realtime = True
+
+    def __init__(self) -> None:
+        self._t0 = time.perf_counter()
+
+    def now(self) -> float:
+        return time.perf_counter() - self._t0
+
+    def wait_until(self, t: float) -> float:
+        while True:
+            left = t - self.now()
+            if left <= 0:
+                return self.now()
+            time.sleep(left - 0.002 if left > 0.003 else 0.0002)
+
+
+__all__ = ["Clock", "SimClock", "RealClock"]

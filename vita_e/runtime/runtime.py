@@ -1,0 +1,519 @@
+"""The runtime: the sans-IO core driven by two model workers, the robot and the speech
+channel, at a fixed control rate, under a simulated or a real-time clock.
+
+One loop, both clocks. Each tick (period ``1 / control_hz``):
+
+1. events that arrived since the last tick (worker output, robot reports, speech
+   ends, user input) go to the core, then ``Tick``; the commands it returns are
+   carried out at once -- a ``Halt`` reaches the robot before this tick's action;
+2. (simulated clock) model calls due by now start: they see the robot as it is;
+3. the robot executes one action from the chunk buffer (never waiting for a model);
+4. what the robot did becomes events for the next tick.
+
+Every step is written to the JSON-lines trace (``vita-e trace check`` reads it)
+and judged by the spec's monitors; a violation stops the robot (category 1) and
+is reported as a robot fault to the core.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import heapq
+import itertools
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import IO, Any, Literal
+
+import numpy as np
+
+from vita_e.fsm import events as ev
+from vita_e.fsm.core import Core
+from vita_e.fsm.monitors import Monitor
+from vita_e.fsm.spec import Spec, load_spec
+from vita_e.fsm.trace import TraceWriter
+from vita_e.robot.protocol import Observation, Robot
+from vita_e.runtime.clock import Clock, RealClock, SimClock
+from vita_e.runtime.latency import LatencyModel
+from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
+from vita_e.runtime.robot_driver import RobotDriver
+from vita_e.runtime.speech import SpeechChannel
+from vita_e.runtime.workers import (
+    ChunkResult,
+    Job,
+    ModelInstance,
+    ThreadWorker,
+    run_chunk,
+    run_turn,
+)
+
+Mode = Literal["dual", "sequential", "chunk_halt"]
+MODES: tuple[str, ...] = ("dual", "sequential", "chunk_halt")
+
+
+@dataclass(frozen=True)
+class RuntimeConfig:
+    """How a run is driven. ``mode`` picks ours or a baseline (benchmarks/)."""
+
+    clock: Literal["sim", "real"] = "sim"
+    mode: Mode = "dual"
+    latency: LatencyModel = LatencyModel()
+    # ticks a chunk request waits before it observes, so that a chunk runs for about
+    # pace + 2 ticks; the call must still arrive within the spec's chunk deadline
+    # (default: deadline - 3, which leaves one full tick for the call)
+    chunk_pace_ticks: int | None = None
+    frame_every: int = 0  # keep a camera frame every N ticks for the video (0: none)
+    late_outputs: bool = False  # fault injection: cancelled calls still deliver (dropped by epoch)
+    ensemble: int = 3  # blend each tick's action over this many recent chunks (1: newest only)
+    # consecutive progress checks that must say [END] before the task counts as done
+    # (one look at a frame where the toy is still held over the basket is not enough)
+    end_confirmations: int = 4
+
+    def __post_init__(self) -> None:
+        if self.clock not in ("sim", "real"):
+            raise ValueError(f"clock {self.clock!r} must be 'sim' or 'real'")
+        if self.mode not in MODES:
+            raise ValueError(f"mode {self.mode!r} must be one of {', '.join(MODES)}")
+
+
+class Runtime:
+    """Two model instances behind one core, a robot and a speech channel.
+
+    >>> rt = Runtime((ModelInstance(ctrl_a, expert_a), ModelInstance(ctrl_b, expert_b)), robot)
+    >>> rt.say("pick up the can"); rt.run_for(10.0); rt.close()
+    """
+
+    def __init__(self, models: Sequence[ModelInstance], robot: Robot, *,
+                 config: RuntimeConfig | None = None, spec: Spec | None = None,
+                 trace: str | Path | IO[str] | None = None) -> None:
+        if len(models) != 2:
+            raise ValueError(f"the runtime needs two model instances (I and II), got {len(models)}")
+        self.config = config or RuntimeConfig()
+        self.spec = spec or load_spec()
+        self.core = Core(self.spec)
+        self.monitor = Monitor(self.spec)
+        self.robot = robot
+        self.driver = RobotDriver(robot, "between_chunks" if self.config.mode == "chunk_halt"
+                                  else "immediate", ensemble=self.config.ensemble)
+        self.instances = {"I": models[0], "II": models[1]}
+        timing = self.spec.timing
+        self.period = 1.0 / timing.control_hz
+        self.pace = (self.config.chunk_pace_ticks if self.config.chunk_pace_ticks is not None
+                     else max(0, timing.chunk_deadline_ticks - 3))
+        self.speech = SpeechChannel(timing.speech_words_per_second)
+        self.record = RunRecord(self.period)
+        self.record.speech = self.speech.segments
+        if self.config.clock == "real":
+            self._warm_up()
+        self.clock: Clock = RealClock() if self.config.clock == "real" else SimClock()
+        self.tick = 0
+        self.frames: list[np.ndarray] = []
+        self._uid = itertools.count(1)
+        self._labels = itertools.count(1)
+        self._seq = itertools.count()
+        self._heap: list[tuple[float, int, str, Any]] = []  # sim: (time, seq, kind, payload)
+        self._inbox: list[tuple[float, ev.Event]] = []  # real: posted by worker threads
+        self._inbox_lock = threading.Lock()
+        self._held: list[ev.Utterance] = []  # sequential baseline: input waits for idle
+        self._jobs: dict[tuple[str, str, int], Job] = {}
+        self._busy = {"I": 0.0, "II": 0.0}
+        self._chunks: dict[tuple[str, int, int], ChunkResult] = {}
+        self._loops: dict[tuple[str, int], str] = {}
+        self._monitors: dict[int, Any] = {}
+        self._end_votes: dict[tuple[str, int], int] = {}
+        self._violated: set[str] = set()
+        self._obs_requests: list[tuple[threading.Event, list[Observation]]] = []
+        self._obs_lock = threading.Lock()
+        self._obs_wanted = threading.Event()
+        self._closed = False
+        self._own_trace = None
+        if isinstance(trace, (str, Path)):
+            Path(trace).parent.mkdir(parents=True, exist_ok=True)
+            self._own_trace = open(trace, "w", encoding="utf-8")  # noqa: SIM115 - closed in close()
+            trace = self._own_trace
+        self._trace = TraceWriter(trace, self.spec) if trace is not None else None
+        self._workers: dict[str, ThreadWorker] = {}
+        if self.clock.realtime:
+            for name, inst in self.instances.items():
+                self._workers[name] = ThreadWorker(
+                    name, inst, self._post_threadsafe, self._request_observation,
+                    self.clock.wait_until, self._chunk_done_threadsafe, now=self.clock.now,
+                    on_call=lambda job, kind, a, b: self._call(job, kind, a, b))
+
+    def _warm_up(self) -> None:
+        """Real time: the first render (GL context) and the first model call (lazy
+        initialisation) take a few hundred ms; pay that before the clock starts."""
+        from vita_e.policy.protocols import ControllerInput
+
+        obs = self._render()
+        image = obs.images["front"]
+        for inst in self.instances.values():
+            for _ in inst.controller.stream(ControllerInput(image, "", None)):
+                break
+            cond = inst.controller.condition(image, "pick up the can")
+            inst.expert.act(cond, obs.state)
+
+    # ---- user input ----------------------------------------------------------------
+    def say(self, text: str, label: str | None = None) -> int:
+        """The user finished saying ``text`` now; returns its uid."""
+        uid = next(self._uid)
+        label = label or f"u{next(self._labels)}"
+        self.record.inputs.append(UserInput(label, self.now, self.tick, "utterance", uid, text))
+        utt = ev.Utterance(uid, text)
+        if self.config.mode == "sequential" and self._busy_for_sequential():
+            self._held.append(utt)
+        else:
+            self._deliver(utt)
+        return uid
+
+    def press_estop(self, label: str | None = None) -> None:
+        """The e-stop input: no model is involved. The stop is commanded at the next tick."""
+        self.record.inputs.append(UserInput(label or "estop", self.now, self.tick, "estop"))
+        self._deliver(ev.EStop())
+
+    def reset_estop(self, label: str | None = None) -> None:
+        self.record.inputs.append(UserInput(label or "estop_reset", self.now, self.tick,
+                                            "estop_reset"))
+        self._deliver(ev.EStopReset())
+
+    # ---- running -------------------------------------------------------------------
+    @property
+    def now(self) -> float:
+        """The time of the tick about to run (s since start)."""
+        return self.tick * self.period
+
+    def run_for(self, seconds: float) -> None:
+        end = self.tick + round(seconds / self.period)
+        while self.tick < end:
+            self.step()
+
+    def step(self) -> None:
+        """One control tick."""
+        t = self.now
+        start = self._wait_for_tick(t) if self.clock.realtime else self.clock.wait_until(t)
+        lateness = start - t if self.clock.realtime else 0.0
+        wall0 = time.perf_counter()
+        for at, e in self._due_events(t):
+            self._handle(e, at)
+        if self._held and not self._busy_for_sequential():
+            self._handle(self._held.pop(0), t)
+        self._handle(ev.Tick())
+        if not self.clock.realtime:
+            self._start_due_jobs(t)
+        drv = self.driver.step()
+        t_end = t + self.period
+        if drv.deferred_stop is not None:
+            self.record.robot_stops.append((t_end, drv.deferred_stop))
+        for e in drv.events:
+            if isinstance(e, ev.Fault):
+                self.record.faults.append({"t": round(t_end, 4), "model": None, "reason": e.reason})
+            self._deliver(e, t_end - 1e-6)
+        for note in drv.notes:
+            self.record.notes.append((t, note))
+        for seg in self.speech.poll(t_end):
+            self._deliver(ev.SpeechFinished(seg.stream), seg.planned_end)
+        self._judge_tasks(t_end)
+        if self.clock.realtime:
+            self._serve_observations()
+        if self.config.frame_every and self.tick % self.config.frame_every == 0:
+            self.frames.append(self._render().images["front"])
+        speed = float(np.max(np.abs(self.robot.observe(render=False).velocity)))
+        self.record.ticks.append(TickSample(self.tick, t, drv.moved, drv.stopped, speed, drv.mode,
+                                            lateness, time.perf_counter() - wall0))
+        self.tick += 1
+
+    def close(self) -> None:
+        """Stop the workers (they finish their current piece or denoising step)."""
+        if self._closed:
+            return
+        self._closed = True
+        for job in self._jobs.values():
+            job.cancelled.set()
+        for w in self._workers.values():
+            w.close()
+        for w in self._workers.values():
+            w.join(2.0)
+        with self._obs_lock:
+            for done, _ in self._obs_requests:
+                done.set()
+        if self._own_trace is not None:
+            self._own_trace.close()
+
+    def __enter__(self) -> Runtime:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # ---- the core -----------------------------------------------------------------
+    def _handle(self, event: ev.Event, arrived: float | None = None) -> None:
+        self.record.events.append(Stamped(self.now, self.tick, event, arrived))
+        commands = self.core.handle(event)
+        view = self.core.view()
+        if self._trace is not None:
+            self._trace.write(event, commands, view)
+        violations = self.monitor.step(event, commands, view)
+        for c in commands:
+            self.record.commands.append(Stamped(self.now, self.tick, c))
+            self._dispatch(c)
+        for v in violations:
+            self.record.violations.append({"t": round(self.now, 4), "invariant": v.invariant,
+                                           "detail": v.detail})
+            if v.invariant not in self._violated:
+                self._violated.add(v.invariant)
+                self.driver.halt(1, "monitor", immediate=True)
+                self.record.robot_stops.append((self.now, 1))
+                self._deliver(ev.Fault(None, f"monitor violation: {v.invariant}"))
+
+    def _dispatch(self, c: ev.Command) -> None:
+        now = self.now
+        if isinstance(c, ev.StartInference):
+            self._submit(Job(c.model, c))
+        elif isinstance(c, ev.CancelInference):
+            job = self._jobs.get((c.model, "turn", c.turn))
+            if job is not None:
+                job.cancelled.set()
+                self._cancel_sim(job, now)
+        elif isinstance(c, ev.StartActionLoop):
+            self._loops[(c.model, c.epoch)] = c.instruction
+            self.record.loops[c.epoch] = (c.model, c.instruction, now)
+            self.driver.start_task(c.instruction)
+            self._start_judging(c.epoch, c.instruction)
+        elif isinstance(c, ev.RequestChunk):
+            instruction = self._loops.get((c.model, c.epoch))
+            votes = self._end_votes.get((c.model, c.epoch), 0)
+            self._submit(Job(c.model, c, instruction, not_before=now + self.pace * self.period,
+                             end_votes_needed=self.config.end_confirmations - votes))
+        elif isinstance(c, ev.CancelActionLoop):
+            for (m, kind, _), job in self._jobs.items():
+                if m == c.model and kind == "chunk" and job.command.epoch == c.epoch:  # type: ignore[union-attr]
+                    job.cancelled.set()
+                    self._cancel_sim(job, now)
+            self.driver.cancel_loop(c.model, c.epoch)
+        elif isinstance(c, ev.ExecuteChunk):
+            result = self._chunks.pop((c.model, c.epoch, c.index), None)
+            if result is not None and result.actions is not None:
+                self.driver.execute(c.model, c.epoch, c.index, result.actions,
+                                    skip=self.tick - result.obs_tick)
+        elif isinstance(c, ev.Halt):
+            if self.driver.halt(c.category, c.reason):
+                self.record.robot_stops.append((now, c.category))
+        elif isinstance(c, ev.Retract):
+            if not self.driver.retract(c.retraction):
+                self._deliver(ev.Fault(None, "robot refused to retract"))
+        elif isinstance(c, ev.Speak):
+            self.speech.speak(c.stream, c.model, c.turn, c.text, now)
+        elif isinstance(c, ev.StopSpeech):
+            self.speech.cut(c.stream, now)
+        elif isinstance(c, ev.FaultRecorded):
+            self.record.faults.append({"t": round(now, 4), "model": c.model, "reason": c.reason})
+
+    # ---- delivery --------------------------------------------------------------------
+    def _deliver(self, event: ev.Event, at: float | None = None) -> None:
+        at = self.now if at is None else at
+        if self.clock.realtime:
+            with self._inbox_lock:
+                self._inbox.append((at, event))
+        else:
+            heapq.heappush(self._heap, (at, next(self._seq), "event", event))
+
+    def _post_threadsafe(self, event: ev.Event, job: Any) -> None:
+        self._deliver(event, self.clock.now())
+
+    def _due_events(self, t: float) -> list[tuple[float, ev.Event]]:
+        if self.clock.realtime:
+            with self._inbox_lock:
+                due = [(at, e) for at, e in self._inbox if at <= t + 1e-9]
+                self._inbox = [(at, e) for at, e in self._inbox if at > t + 1e-9]
+            return due
+        out, jobs = [], []
+        while self._heap and self._heap[0][0] <= t + 1e-9:
+            item = heapq.heappop(self._heap)
+            if item[2] == "event":
+                out.append((item[0], item[3]))
+            elif item[2] == "result":
+                out.append((item[0], item[3][0]))
+            else:
+                jobs.append(item)  # job starts run after the tick (_start_due_jobs)
+        for item in jobs:
+            heapq.heappush(self._heap, item)
+        return out
+
+    # ---- model calls ------------------------------------------------------------------
+    def _submit(self, job: Job) -> None:
+        c = job.command
+        key = (job.model, "turn", c.turn) if isinstance(c, ev.StartInference) \
+            else (job.model, "chunk", c.index)
+        self._jobs[key] = job
+        self._gc_jobs()
+        if self.clock.realtime:
+            self._workers[job.model].submit(job)
+        else:
+            start = max(self.now, job.not_before, self._busy[job.model])
+            heapq.heappush(self._heap, (start, next(self._seq), "job", job))
+
+    def _gc_jobs(self) -> None:
+        if len(self._jobs) > 256:
+            for k in [k for k, j in self._jobs.items() if j.finished is not None
+                      or j.cancelled.is_set()][:128]:
+                del self._jobs[k]
+
+    def _start_due_jobs(self, t: float) -> None:
+        """Simulated clock: run the calls due by ``t`` now, deliver their results later."""
+        due = []
+        while self._heap and self._heap[0][0] <= t + 1e-9 and self._heap[0][2] == "job":
+            due.append(heapq.heappop(self._heap)[3])
+        rest = []
+        while self._heap and self._heap[0][0] <= t + 1e-9:
+            item = heapq.heappop(self._heap)
+            (due.append(item[3]) if item[2] == "job" else rest.append(item))
+        for item in rest:
+            heapq.heappush(self._heap, item)
+        for job in due:
+            if job.cancelled.is_set():
+                continue
+            if self._busy[job.model] > t + 1e-9:  # still busy: start when it is free
+                heapq.heappush(self._heap, (self._busy[job.model], next(self._seq), "job", job))
+                continue
+            self._run_sim(job, t)
+
+    def _run_sim(self, job: Job, t: float) -> None:
+        lat = self.config.latency
+        obs = self._render()
+        job.started = t
+        c = job.command
+        try:
+            if isinstance(c, ev.StartInference):
+                end = t
+                n = 0
+                for n, piece in enumerate(run_turn(self.instances[job.model], job, obs)):
+                    end = t + lat.piece_time(n, piece.elapsed)
+                    self._push_result(end, ev.ModelOutput(job.model, c.turn, piece.text), job)  # type: ignore[arg-type]
+                end = end + lat.piece_s
+                self._push_result(end, ev.ModelOutput(job.model, c.turn, "", final=True), job)  # type: ignore[arg-type]
+                self._call(job, "turn", t, end, pieces=n + 1)
+            else:
+                result = run_chunk(self.instances[job.model], job, obs)
+                if lat.mode == "measured":
+                    end = t + result.check_s + result.chunk_s
+                elif result.end_text is not None:
+                    end = t + lat.observe_s + lat.first_piece_s + 3 * lat.piece_s
+                else:
+                    end = t + lat.observe_s + lat.first_piece_s + lat.condition_s + lat.chunk_s
+                self._finish_chunk(job, result, end)
+                self._call(job, "chunk", t, end)
+        except Exception as exc:  # noqa: BLE001 - a failing model is a fault of its worker
+            end = t + lat.first_piece_s
+            self._push_result(end, ev.Fault(job.model, f"{type(exc).__name__}: {exc}"), job)  # type: ignore[arg-type]
+        self._busy[job.model] = end
+        job.finished = end
+
+    def _call(self, job: Job, kind: str, start: float, end: float, **extra: Any) -> None:
+        self.record.calls.append({"model": job.model, "kind": kind, "start": round(start, 4),
+                                  "end": round(end, 4), **extra})
+
+    def _push_result(self, at: float, event: ev.Event, job: Job) -> None:
+        heapq.heappush(self._heap, (at, next(self._seq), "result", (event, job)))
+
+    def _finish_chunk(self, job: Job, result: ChunkResult, at: float) -> None:
+        c = job.command
+        assert isinstance(c, ev.RequestChunk)
+        key = (job.model, c.epoch)
+        self._end_votes[key] = self._end_votes.get(key, 0) + 1 if result.end_vote else 0
+        if result.end_text is not None:
+            event: ev.Event = ev.TaskComplete(job.model, c.epoch, result.end_text)  # type: ignore[arg-type]
+        elif result.actions is None:
+            return  # cancelled between two denoising steps
+        else:
+            self._chunks[(job.model, c.epoch, c.index)] = result
+            event = ev.ChunkReady(job.model, c.epoch, c.index)  # type: ignore[arg-type]
+        if self.clock.realtime:
+            self._deliver(event, self.clock.now())
+        else:
+            self._push_result(at, event, job)
+
+    def _chunk_done_threadsafe(self, job: Job, result: ChunkResult) -> None:
+        self._finish_chunk(job, result, self.clock.now())
+
+    def _cancel_sim(self, job: Job, now: float) -> None:
+        """Simulated clock: results after the cancel are not delivered (unless injected late)."""
+        if self.clock.realtime or self.config.late_outputs:
+            return
+        kept = []
+        for item in self._heap:
+            if item[2] == "result" and item[3][1] is job and item[0] > now:
+                continue
+            kept.append(item)
+        if len(kept) != len(self._heap):
+            self._heap = kept
+            heapq.heapify(self._heap)
+        if self._busy[job.model] > now:  # stops within one piece / one denoising step
+            self._busy[job.model] = now + self.config.latency.piece_s
+
+    # ---- observations ---------------------------------------------------------------
+    def _render(self) -> Observation:
+        return self.robot.observe(render=True)
+
+    RENDER_BUDGET_S = 0.025  # serve an observation between ticks only if this much time is left
+
+    def _wait_for_tick(self, t: float) -> float:
+        """Real time: sleep until the tick, rendering for workers that ask meanwhile (only
+        while a render cannot delay the tick)."""
+        while True:
+            left = t - self.clock.now()
+            if left <= 0:
+                return self.clock.now()
+            if left > self.RENDER_BUDGET_S:
+                if self._obs_wanted.wait(timeout=left - self.RENDER_BUDGET_S):
+                    self._obs_wanted.clear()
+                    self._serve_observations()
+                continue
+            return self.clock.wait_until(t)
+
+    def _request_observation(self) -> Observation:
+        """Worker threads: wait for the control loop to render at the end of a tick."""
+        done, box = threading.Event(), []
+        with self._obs_lock:
+            if self._closed:
+                raise RuntimeError("runtime closed")
+            self._obs_requests.append((done, box))
+        self._obs_wanted.set()
+        if not done.wait(timeout=2.0) or not box:
+            raise RuntimeError("no observation within 2 s (control loop stopped?)")
+        return box[0]
+
+    def _serve_observations(self) -> None:
+        with self._obs_lock:
+            reqs, self._obs_requests = self._obs_requests, []
+        if reqs:
+            obs = self._render()
+            for done, box in reqs:
+                box.append(obs)
+                done.set()
+
+    # ---- ground truth for the record -------------------------------------------------
+    def _start_judging(self, epoch: int, instruction: str) -> None:
+        from vita_e.robot.tasks import get_task
+
+        with contextlib.suppress(Exception):  # an unknown instruction has no ground truth
+            self._monitors[epoch] = get_task(instruction, "instruction").monitor()
+
+    def _judge_tasks(self, t: float) -> None:
+        for epoch, mon in list(self._monitors.items()):
+            try:
+                if mon.update(self.robot):
+                    self.record.successes[epoch] = t
+                    del self._monitors[epoch]
+            except AttributeError:  # a robot without simulator state: no ground truth
+                del self._monitors[epoch]
+
+    def _busy_for_sequential(self) -> bool:
+        if self.config.mode != "sequential":
+            return False
+        states = self.core.view()["states"].values()
+        return any(s != "idle" for s in states) or self.speech.speaking
+
+
+__all__ = ["Runtime", "RuntimeConfig", "MODES"]

@@ -1,0 +1,87 @@
+"""``vita-e scenario run ...`` and ``vita-e demo``. Registered by :mod:`vita_e.cli`."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from vita_e.errors import InputError, positive
+
+
+def _config(args: argparse.Namespace):  # -> RuntimeConfig
+    from vita_e.runtime import RuntimeConfig
+
+    return RuntimeConfig(clock=args.clock, mode=args.mode)
+
+
+def cmd_scenario_run(args: argparse.Namespace) -> int:
+    from vita_e.scenario.runner import ScenarioSession
+    from vita_e.scenario.schema import load_scenario
+    from vita_e.scenario.table import render_table, summarise
+
+    trials = positive(args.trials, "--trials", 1000)
+    files: list[Path] = []
+    for f in args.files:
+        p = Path(f)
+        files.extend(sorted(p.glob("*.yaml")) if p.is_dir() else [p])
+    scenarios = [load_scenario(f) for f in files]
+    if not scenarios:
+        raise InputError(f"{' '.join(args.files)}: no scenario files")
+    if args.audio:
+        from vita_e.runtime.speech import espeak_available
+
+        if not espeak_available():
+            raise InputError("--audio: espeak-ng is not installed (Debian: apt-get install espeak-ng)")
+    out = Path(args.out)
+    session = ScenarioSession(config=_config(args))
+    results = []
+    try:
+        for scn in scenarios:
+            for k in range(trials):
+                seed = args.seed + k
+                r = session.run(scn, seed, out / scn.name / f"seed{seed}", video=args.video,
+                                audio=args.audio, picture=not args.no_picture)
+                results.append(r)
+                if not args.json:
+                    mark = "ok  " if r.success else "FAIL"
+                    extra = "" if r.success else f"  ({r.failures[0]})"
+                    print(f"{mark} {scn.name} seed {seed}{extra}", file=sys.stderr, flush=True)
+    finally:
+        session.close()
+    summary = summarise(results)
+    summary["clock"], summary["mode"], summary["out"] = args.clock, args.mode, str(out)
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        print(render_table(summary))
+        print(f"\ntraces, records and timeline pictures: {out}/<scenario>/seed<S>/")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    from vita_e.runtime.runtime import MODES
+
+    p = sub.add_parser("scenario", help="run spec-driven interaction scenarios")
+    ssub = p.add_subparsers(dest="scenario_command", required=True, parser_class=type(p))
+    q = ssub.add_parser("run", help="run scenario files with the real models and MuJoCo")
+    q.add_argument("files", nargs="+", help="scenario YAML files or folders of them")
+    q.add_argument("--trials", type=int, default=1)
+    q.add_argument("--seed", type=int, default=0, help="first trial seed")
+    q.add_argument("--clock", choices=("sim", "real"), default="sim")
+    q.add_argument("--mode", choices=MODES, default="dual",
+                   help="dual (ours) or a baseline: sequential, chunk_halt")
+    q.add_argument("--out", default="runs/scenarios")
+    q.add_argument("--video", action="store_true", help="write camera.mp4 per trial")
+    q.add_argument("--audio", action="store_true", help="render speech.wav with espeak-ng")
+    q.add_argument("--no-picture", action="store_true", help="skip the timeline PNG")
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(func=cmd_scenario_run)
+
+    from vita_e.scenario.demo import register_demo
+
+    register_demo(sub)
+
+
+__all__ = ["register"]
