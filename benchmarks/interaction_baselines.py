@@ -71,8 +71,10 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--trials", type=int, default=10)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
+    ap.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     args = ap.parse_args()
-    models = load_models(threads=1)
+    models = load_models(args.controller, args.expert, threads=1)
     results: dict[str, dict[str, list[tuple[float, bool]]]] = {m: {} for m in MODES}
     for mode in MODES:
         session = ScenarioSession(models, RuntimeConfig(mode=mode))

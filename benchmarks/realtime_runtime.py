@@ -28,7 +28,8 @@ ROOT = Path(__file__).resolve().parents[1]
 TEXTS = [f"could you tell me what you see {i}" for i in range(64)]
 
 
-def _controller_calls(n: int, offset: int) -> float:
+def _proc(n: int, offset: int, barrier, out) -> None:
+    """One model in its own process: load, wait for the other, then time ``n`` calls."""
     import torch
 
     from vita_e.policy.controller import TorchController
@@ -38,15 +39,11 @@ def _controller_calls(n: int, offset: int) -> float:
     ctrl = TorchController.load()
     image = np.zeros((224, 224, 3), np.uint8)
     ctrl.generate(ControllerInput(image, "warm up"))
+    barrier.wait()
     t0 = time.perf_counter()
     for i in range(n):
         ctrl.generate(ControllerInput(image, TEXTS[(offset + i) % len(TEXTS)]))
-    return time.perf_counter() - t0
-
-
-def _proc(args: tuple[int, int, object]) -> float:
-    n, offset, barrier = args
-    return _controller_calls(n, offset)
+    out.put(time.perf_counter() - t0)
 
 
 def overlap(n: int = 20) -> dict[str, float]:
@@ -76,13 +73,20 @@ def overlap(n: int = 20) -> dict[str, float]:
     for th in threads:
         th.join()
     threaded = time.perf_counter() - t0
-    with mp.get_context("spawn").Pool(2) as pool:
-        per_proc = pool.map(_proc, [(n, 0, None), (n, 32, None)])
+    ctx = mp.get_context("spawn")
+    barrier, out = ctx.Barrier(2), ctx.Queue()
+    procs = [ctx.Process(target=_proc, args=(n, 32 * k, barrier, out)) for k in range(2)]
+    for p in procs:
+        p.start()
+    per_proc = [out.get(timeout=300) for _ in procs]
+    for p in procs:
+        p.join()
     return {"serial_s": serial, "threads_s": threaded, "threads_speedup": serial / threaded,
             "process_each_s": max(per_proc), "process_speedup": serial / max(per_proc)}
 
 
-def realtime(trials: int) -> dict[str, object]:
+def realtime(trials: int, controller: str | None = None, expert: str | None = None
+             ) -> dict[str, object]:
     from vita_e.fsm import events as ev
     from vita_e.runtime import RuntimeConfig
     from vita_e.scenario.runner import ScenarioSession, load_models
@@ -91,7 +95,7 @@ def realtime(trials: int) -> dict[str, object]:
     scn_dir = ROOT / "spec" / "scenarios"
     names = ["concurrency.yaml", "emergency_stop_during_action.yaml",
              "action_switching_can_to_toy.yaml", "estop_input.yaml"]
-    session = ScenarioSession(load_models(threads=1), RuntimeConfig(clock="real"))
+    session = ScenarioSession(load_models(controller, expert, threads=1), RuntimeConfig(clock="real"))
     lateness, duration, missed, ticks = [], [], 0, 0
     stop, ctrl_decision, estop_ticks, voice_idle, voice_acting = [], [], [], [], []
     successes: dict[str, list[bool]] = {}
@@ -153,9 +157,11 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=5)
     ap.add_argument("--calls", type=int, default=20)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
+    ap.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     args = ap.parse_args()
     ov = overlap(args.calls)
-    rt = realtime(args.trials)
+    rt = realtime(args.trials, args.controller, args.expert)
     if args.json:
         print(json.dumps({"overlap": ov, "realtime": rt}))
         return

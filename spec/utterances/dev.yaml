@@ -1,8 +1,9 @@
 # DEVELOPMENT SET (not held out). It was written by hand, independently of the generator,
 # as the first held-out set; then its errors were read during development and the generator
 # was extended in response (more synonyms, switch phrases, stop phrases and hard noise, some
-# of which now match items here). Scores on it are therefore optimistic. The held-out test
-# set is spec/utterances/test.yaml, written afterwards and never used for tuning.
+# of which now match items here). Scores on it are therefore optimistic. dev2.yaml is the
+# second development set (the second held-out set, used the same way afterwards); the
+# held-out test set is spec/utterances/test.yaml, the third set, never used for tuning.
 #
 # Evaluation set of user utterances for the VITA-E language controller.
 #

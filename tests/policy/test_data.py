@@ -13,7 +13,8 @@ from vita_e.policy.scripted import ScriptedController, ScriptedExpert
 from vita_e.robot.tasks import TASKS
 
 ALL_FAMILY_TABLES = ("PICK_FAMILIES", "PUT_FAMILIES", "IMPOSSIBLE_FAMILIES", "HALT_FAMILIES",
-                     "SEE_FAMILIES", "IS_FAMILIES", "NOISE_FAMILIES")
+                     "SEE_FAMILIES", "IS_FAMILIES", "DOING_FAMILIES", "NOISE_FAMILIES",
+                     "HALT_REASON_FAMILIES")
 
 
 def test_same_seed_same_utterances_and_splits_are_disjoint() -> None:

@@ -32,7 +32,7 @@ def test_scoring_rules() -> None:
     assert not score(item(category="noise", expect="IGN"), "no token at all")  # malformed
 
 
-@pytest.mark.parametrize("name", ["test.yaml", "dev.yaml"])
+@pytest.mark.parametrize("name", ["test.yaml", "dev.yaml", "dev2.yaml"])
 def test_shipped_utterance_sets_are_valid_and_cover_every_category(name: str) -> None:
     items = load_items(SETS / name)
     cats = {i.category for i in items}
@@ -64,6 +64,8 @@ def test_missing_file_and_unknown_task_exit_2(tmp_path: Path, capsys) -> None:
     assert "file not found" in capsys.readouterr().err
     assert main(["eval", "expert", "--task", "juggle", "--trials", "1"]) == 2
     assert "unknown task" in capsys.readouterr().err
+    assert main(["eval", "expert", "--task", "pick up the can", "--noise-scale", "2"]) == 2
+    assert "--noise-scale" in capsys.readouterr().err
 
 
 def test_test_set_is_mostly_phrasings_the_generator_does_not_produce() -> None:

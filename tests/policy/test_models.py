@@ -69,6 +69,18 @@ def test_training_makes_the_loss_fall(tmp_path: Path) -> None:
     train_controller(data, tmp_path / "crun", None, cfg2, resume=True, log=lambda _m: None)
     assert json.loads((tmp_path / "crun" / "metrics.jsonl").read_text().splitlines()[-1])[
         "step"] == 110
+    # --init-from: a decoder-only retrain keeps everything the expert reads bit for bit
+    from vita_e.policy.checkpoint import load_checkpoint
+    from vita_e.policy.train_controller import CONDITION_MODULES
+
+    small = TrainConfig(**{**cfg.__dict__, "steps": 20})
+    train_controller(data, tmp_path / "crun2", tmp_path / "c2.pt", small, init_from=ckpt,
+                     log=lambda _m: None)
+    old, new = (load_checkpoint(p, "controller")["model"] for p in (ckpt, tmp_path / "c2.pt"))
+    assert all(torch.equal(old[k], new[k]) for k in old if k.split(".")[0] in CONDITION_MODULES)
+    assert any(not torch.equal(old[k], new[k]) for k in old if k.startswith("decoder."))
+    assert all(r["phase"] == 2 for r in map(json.loads, (tmp_path / "crun2" / "metrics.jsonl")
+                                             .read_text().splitlines()))
     ecfg = ExpertTrainConfig(steps=120, batch=32, eval_every=1000, save_every=1000, warmup=5,
                              lr=1e-3)
     train_expert(demos, ckpt, tmp_path / "erun", tmp_path / "e.pt", ecfg, log=lambda _m: None)
@@ -111,6 +123,16 @@ def test_shipped_expert_gives_a_chunk(controller, expert) -> None:
     calls = iter([False, True])
     assert expert.act(controller.condition(img, "pick up the can"), state,
                       should_stop=lambda: next(calls)) is None
+
+
+def test_expert_noise_scale_zero_is_deterministic(controller) -> None:
+    from vita_e.policy.action_expert import FlowMatchingExpert
+
+    mean = FlowMatchingExpert.load(noise_scale=0.0)
+    cond = controller.condition(_render(["can"]), "pick up the can")
+    state = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.04], np.float32)
+    a, b = mean.act(cond, state), mean.act(cond, state)
+    assert np.array_equal(a, b)  # noise 0: the flow from its mean, the same chunk every call
 
 
 def test_bad_inputs_are_clear_errors(controller, expert, tmp_path: Path) -> None:

@@ -181,14 +181,19 @@ class Normaliser:
 class FlowMatchingExpert:
     """The trained DiT behind the :class:`~vita_e.policy.protocols.ActionExpert` Protocol."""
 
-    def __init__(self, net: FlowDiT, norm: Normaliser, seed: int = 0) -> None:
+    def __init__(self, net: FlowDiT, norm: Normaliser, seed: int = 0,
+                 noise_scale: float = 1.0) -> None:
         self.net = net.eval()
         self.norm = norm
+        # scale of the initial noise: 1 samples the learnt distribution, 0 follows the flow
+        # from its mean (the demonstrations come from a deterministic scripted expert)
+        self.noise_scale = float(noise_scale)
         self.chunk_size = net.cfg.horizon
         self.generator = torch.Generator().manual_seed(seed)
 
     @classmethod
-    def load(cls, path: str | Path | None = None, seed: int = 0) -> FlowMatchingExpert:
+    def load(cls, path: str | Path | None = None, seed: int = 0,
+             noise_scale: float = 1.0) -> FlowMatchingExpert:
         path = path or DEFAULT_CHECKPOINT
         ckpt = load_checkpoint(path, kind="expert")
         try:
@@ -196,7 +201,7 @@ class FlowMatchingExpert:
         except TypeError as exc:
             raise InputError(f"checkpoint {path}: config does not fit this model ({exc})") from None
         load_weights(net, ckpt, path)
-        return cls(net, Normaliser.from_dict(ckpt["normaliser"]), seed)
+        return cls(net, Normaliser.from_dict(ckpt["normaliser"]), seed, noise_scale)
 
     @torch.no_grad()
     def act(self, condition, state: np.ndarray,
@@ -209,7 +214,8 @@ class FlowMatchingExpert:
         pad = condition.pad.unsqueeze(0)
         s = torch.from_numpy(self.norm.state(state)).unsqueeze(0).float()
         cfg = self.net.cfg
-        x = torch.randn(1, cfg.horizon, cfg.action_dim, generator=self.generator)
+        x = self.noise_scale * torch.randn(1, cfg.horizon, cfg.action_dim,
+                                           generator=self.generator)
         encoded = self.net.encode_memory(mem, pad, condition.objects.unsqueeze(0).float())
         dt = 1.0 / EULER_STEPS
         for k in range(EULER_STEPS):

@@ -37,7 +37,8 @@ def cmd_train_controller(args: argparse.Namespace) -> int:
 
     cfg = TrainConfig(vision_steps=_positive(args.vision_steps, "--vision-steps"),
                       steps=_positive(args.steps, "--steps"), seed=args.seed)
-    m = train_controller(args.data, args.run, args.out, cfg, resume=args.resume, log=_log)
+    m = train_controller(args.data, args.run, args.out, cfg, resume=args.resume,
+                         init_from=args.init_from, log=_log)
     print(json.dumps(m) if args.json else _summary(m))
     return 0
 
@@ -67,13 +68,20 @@ def cmd_eval_controller(args: argparse.Namespace) -> int:
     return 0
 
 
+def _noise_scale(value: float) -> float:
+    if not 0.0 <= value <= 1.0:
+        raise InputError(f"--noise-scale: {value} is not in [0, 1]")
+    return value
+
+
 def cmd_eval_expert(args: argparse.Namespace) -> int:
     from vita_e.policy.evaluate import evaluate_expert
 
     result = evaluate_expert(args.task, _positive(args.trials, "--trials", 10_000),
                              seed=args.seed, controller=args.controller, expert=args.checkpoint,
                              video=args.video,
-                             execute=_positive(args.execute, "--execute", 16))
+                             execute=_positive(args.execute, "--execute", 16),
+                             noise_scale=_noise_scale(args.noise_scale), scheme=args.scheme)
     if args.json:
         print(json.dumps(result))
     else:
@@ -81,8 +89,10 @@ def cmd_eval_expert(args: argparse.Namespace) -> int:
         print(f"trials: {result['trials']} (seeds {args.seed}..{args.seed + result['trials'] - 1})")
         print(f"{'system':<22} success_rate")
         print(f"{'scripted expert':<22} {result['expert_success_rate']:.3f}")
-        print(f"{'flow-matching expert':<22} {result['success_rate']:.3f}"
-              f"  ({args.execute} of each 16-action chunk executed, then a new inference)")
+        how = ("chunks as the runtime runs them: a new chunk every 3 ticks, time-aligned, "
+               "blended over the last 3" if args.scheme == "runtime" else
+               f"{args.execute} of each 16-action chunk executed, then a new inference")
+        print(f"{'flow-matching expert':<22} {result['success_rate']:.3f}  ({how})")
     return 0
 
 
@@ -110,6 +120,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--steps", type=int, default=2000, help="decoder steps")
     q.add_argument("--seed", type=int, default=0)
     q.add_argument("--resume", action="store_true", help="continue from RUN/last.pt")
+    q.add_argument("--init-from", default=None, metavar="CKPT",
+                   help="keep CKPT's vision encoder and task embeddings (frozen, so an expert "
+                        "trained on CKPT stays valid) and train the language decoder only")
     q.add_argument("--json", action="store_true")
     q.set_defaults(func=cmd_train_controller)
     q = tsub.add_parser("expert", help="train the flow-matching action expert")
@@ -140,7 +153,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--controller", default=None)
     q.add_argument("--checkpoint", default=None)
     q.add_argument("--video", default=None, help="write the first trial as .gif/.mp4")
-    q.add_argument("--execute", type=int, default=8,
+    q.add_argument("--execute", type=int, default=12,
                    help="actions executed from each 16-action chunk before the next inference")
+    q.add_argument("--scheme", choices=("runtime", "chunks"), default="runtime",
+                   help="runtime: execute chunks as the runtime does (default); chunks: "
+                        "--execute actions of each chunk, then infer again")
+    q.add_argument("--noise-scale", type=float, default=1.0,
+                   help="scale of the flow's initial noise (1: sample, 0: from the mean)")
     q.add_argument("--json", action="store_true")
     q.set_defaults(func=cmd_eval_expert)

@@ -123,6 +123,7 @@ class TorchController:
         self.text_encoder = text_encoder or shared_text_encoder()
         self.threads = threads
         self._text_cache: dict[str, tuple[torch.Tensor, torch.Tensor]] = {}
+        self._vision_cache: tuple[np.ndarray, bytes, dict[str, torch.Tensor]] | None = None
         self._lock = threading.Lock()
         v = self.cfg.vocab
         self.bos, self.eos, self.pad = v.index("<bos>"), v.index("<eos>"), v.index("<pad>")
@@ -160,11 +161,24 @@ class TorchController:
         return torch.tensor([1 + self.cfg.tasks.index(name)])
 
     @torch.no_grad()
+    def _vision(self, image: np.ndarray) -> dict[str, torch.Tensor]:
+        """The vision encoder's output, computed once per image object: an action-loop
+        iteration asks for the [END] check and the expert's hidden states of one image."""
+        probe = np.ascontiguousarray(image[::7, ::7]).tobytes()  # a buffer refilled in place
+        with self._lock:                                          # is not the same image
+            hit = self._vision_cache
+        if hit is not None and hit[0] is image and hit[1] == probe:
+            return hit[2]
+        v = self.net.vision(torch.from_numpy(downsample(image)).unsqueeze(0))
+        with self._lock:
+            self._vision_cache = (image, probe, v)  # holding the image keeps its id unique
+        return v
+
+    @torch.no_grad()
     def _memory(self, image: np.ndarray, text: str, task: str | None
                 ) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
-        img = torch.from_numpy(downsample(image)).unsqueeze(0)
         states, mask = self._text(text)
-        return self.net.memory(img, states, mask, self._task(task))
+        return self.net.memory(None, states, mask, self._task(task), vision=self._vision(image))
 
     # ---- Protocol ------------------------------------------------------------------
     def stream(self, inp: ControllerInput) -> Iterator[str]:

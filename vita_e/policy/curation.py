@@ -44,7 +44,7 @@ REST_Z = {"can": CAN_HALF_HEIGHT, "toy": TOY_HALF[2], "basket": 0.0, "plate": PL
           "block": 0.02, "cup": 0.04}
 ROUND = {"can", "plate", "cup"}  # yaw means nothing for these
 CATEGORY_WEIGHTS = {"action": 0.24, "cannot_execute": 0.14, "emergency_stop": 0.14,
-                    "task_completed": 0.18, "question": 0.15, "noise": 0.15}
+                    "task_completed": 0.15, "question": 0.15, "noise": 0.18}
 DONE_MARGIN = {"pick": 10, "place": 5}  # ticks before success that already look done
 NOT_DONE_BEFORE = 30
 # how often each task is asked for (the two evaluated tasks more than the others)
@@ -260,7 +260,7 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             img = int(rng.choice(acting_idx if is_acting else scene_idx))
             acting = TASK_LIST[pool.task[img] - 1] if is_acting else None
             if cat in ("action", "cannot_execute"):
-                if cat == "cannot_execute" and rng.random() < 0.3:
+                if cat == "cannot_execute" and rng.random() < 0.4:
                     u = g.impossible()
                     category = "cannot_execute"
                 else:
@@ -280,7 +280,8 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
                     if acting == task:
                         continue
                     old = TASKS[acting].obj if acting is not None else None
-                    u = g.act(task, switch=acting is not None and rng.random() < 0.7, old=old)
+                    u = g.act(task, switch=acting is not None and rng.random() < 0.7, old=old,
+                              old_task=acting)
                     ok = need.issubset(present[img])
                     if ok:
                         category = {"pick up the can": "exec_1",

@@ -26,7 +26,9 @@ from vita_e.policy.control_language import parse
 CATEGORIES = ("exec_1", "exec_2", "cannot_execute", "emergency_stop", "task_completed",
               "question", "noise")
 EXPECT_DECISION = {"RES": "respond", "ACT": "act", "HALT": "halt", "END": "end", "IGN": "ignore"}
-EXECUTE_PER_CHUNK = 8  # actions executed from each 16-action chunk before the next inference
+EXECUTE_PER_CHUNK = 12  # actions executed from each 16-action chunk before the next inference
+# (measured, 30 trials each: 12 beat 8 on both tasks and two seed sets; 4 and 16 did worse;
+# see docs/models.md)
 
 
 class EvalItem(BaseModel):
@@ -262,7 +264,11 @@ def run_policy_episode(robot, task, seed: int, controller, expert,
 
 def evaluate_expert(task_name: str, trials: int, *, seed: int = 100000,
                     controller: str | Path | None = None, expert: str | Path | None = None,
-                    video: str | None = None, execute: int = EXECUTE_PER_CHUNK) -> dict:
+                    video: str | None = None, execute: int = EXECUTE_PER_CHUNK,
+                    noise_scale: float = 1.0, scheme: str = "runtime") -> dict:
+    """``scheme``: ``runtime`` executes chunks as the runtime does (a new chunk every 3
+    ticks, time-aligned, blended over the last 3: :mod:`vita_e.runtime.closed_loop`);
+    ``chunks`` executes ``execute`` actions of each chunk, then infers again."""
     from vita_e.policy.action_expert import FlowMatchingExpert
     from vita_e.policy.controller import TorchController
     from vita_e.robot.episode import episode_scene, run_episode
@@ -275,7 +281,7 @@ def evaluate_expert(task_name: str, trials: int, *, seed: int = 100000,
 
         video = str(check_video_path(video, "--video"))
     ctrl = TorchController.load(controller)
-    exp = FlowMatchingExpert.load(expert, seed=seed)
+    exp = FlowMatchingExpert.load(expert, seed=seed, noise_scale=noise_scale)
     robot = MujocoRobot(episode_scene(task, seed))
     ours = scripted = 0
     frames: list[np.ndarray] = []
@@ -283,13 +289,20 @@ def evaluate_expert(task_name: str, trials: int, *, seed: int = 100000,
         for k in range(trials):
             s = seed + k
             scripted += run_episode(robot, task, s).success
-            ours += run_policy_episode(robot, task, s, ctrl, exp,
-                                       frames if (video and k == 0) else None, execute=execute)
+            shown = frames if (video and k == 0) else None
+            if scheme == "runtime":
+                from vita_e.runtime.closed_loop import run_runtime_episode
+
+                ours += run_runtime_episode(robot, task, s, ctrl, exp, frames=shown)
+            else:
+                ours += run_policy_episode(robot, task, s, ctrl, exp, shown, execute=execute)
     finally:
         robot.close()
     if video:
         from vita_e.robot.video import write_video
+        from vita_e.runtime.closed_loop import REPLAN_TICKS
 
-        write_video(video, frames, fps=robot.config.control_hz / execute)
+        step = REPLAN_TICKS if scheme == "runtime" else execute
+        write_video(video, frames, fps=robot.config.control_hz / step)
     return {"task": task.name, "trials": trials, "success_rate": round(ours / trials, 4),
             "expert_success_rate": round(scripted / trials, 4)}

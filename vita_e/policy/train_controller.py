@@ -10,6 +10,13 @@ Two phases, because a CNN forward/backward per example does not fit a 2-core bud
 
 Writes ``<run>/last.pt`` (resumable: optimiser, step, RNG), ``<run>/metrics.jsonl`` and the
 final weights-only checkpoint (``--out``, the file that ships).
+
+``init_from`` (``--init-from CKPT``) retrains only the language side on new examples: the
+vision encoder, the task embedding and the segment embeddings - everything in the hidden
+states the action expert reads (:func:`~vita_e.policy.controller.condition_index`) - are
+copied from CKPT and kept frozen, phase 1 is skipped, and phase 2 trains the text
+projection and the decoder from a fresh initialisation. An expert trained on CKPT's hidden
+states stays valid (they are bit for bit the same).
 """
 
 from __future__ import annotations
@@ -226,16 +233,34 @@ def precompute_vision(net: ControllerNet, data: ControllerData, log=print) -> No
     net.train()
 
 
-def _decoder_params(net: ControllerNet) -> list[torch.nn.Parameter]:
-    vision = {id(p) for p in net.vision.parameters()}
-    return [p for p in net.parameters() if id(p) not in vision]
+CONDITION_MODULES = ("vision", "task_emb", "segment")  # what the expert's hidden states come from
+
+
+def _decoder_params(net: ControllerNet, keep_condition: bool = False) -> list[torch.nn.Parameter]:
+    frozen = {id(p) for name in (CONDITION_MODULES if keep_condition else ("vision",))
+              for p in getattr(net, name).parameters()}
+    return [p for p in net.parameters() if id(p) not in frozen]
+
+
+def _copy_condition(net: ControllerNet, path: str | Path) -> int:
+    """Copy the vision encoder, task and segment embeddings from a controller checkpoint."""
+    ck = load_checkpoint(path, kind="controller")
+    mine = net.state_dict()
+    keys = [k for k in mine if k.split(".")[0] in CONDITION_MODULES]
+    for k in keys:
+        if k not in ck["model"] or ck["model"][k].shape != mine[k].shape:
+            raise InputError(f"--init-from {path}: {k} missing or of another shape")
+        mine[k] = ck["model"][k]
+    net.load_state_dict(mine)
+    return ck.get("metrics", {}).get("train_seconds", 0.0)
 
 
 def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path | None,
                      cfg: TrainConfig = TrainConfig(), *, resume: bool = False,
-                     log=print) -> dict[str, float]:
+                     init_from: str | Path | None = None, log=print) -> dict[str, float]:
     """Train both phases; returns the final metrics. ``resume`` continues from
-    ``run_dir/last.pt`` (same data, same config)."""
+    ``run_dir/last.pt`` (same data, same config). ``init_from``: keep that checkpoint's
+    vision and task/segment embeddings (frozen) and train phase 2 only (module docstring)."""
     torch.set_num_threads(cfg.threads)
     vocab = build_vocab()
     data = ControllerData(data_dir, vocab)
@@ -243,15 +268,18 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
     mcfg = ControllerConfig(vocab=tuple(vocab), tasks=data.tasks)
     torch.manual_seed(cfg.seed)
     net = ControllerNet(mcfg)
-    opt_v = torch.optim.AdamW(net.vision.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    opt_d = torch.optim.AdamW(_decoder_params(net), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    rng = np.random.default_rng(cfg.seed)
     run_dir = Path(run_dir)
+    last = run_dir / "last.pt"
+    ck = load_checkpoint(last, kind="controller") if resume else None
+    # frozen condition (``init_from``): a resumed run keeps what it started with
+    keep = bool(ck.get("keep_condition", False)) if ck is not None else init_from is not None
+    opt_v = torch.optim.AdamW(net.vision.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    opt_d = torch.optim.AdamW(_decoder_params(net, keep), lr=cfg.lr,
+                              weight_decay=cfg.weight_decay)
+    rng = np.random.default_rng(cfg.seed)
     run_dir.mkdir(parents=True, exist_ok=True)
     start, elapsed = 0, 0.0
-    last = run_dir / "last.pt"
-    if resume:
-        ck = load_checkpoint(last, kind="controller")
+    if ck is not None:
         net.load_state_dict(ck["model"])
         opt_v.load_state_dict(ck["optimizer_vision"])
         opt_d.load_state_dict(ck["optimizer_decoder"])
@@ -259,6 +287,11 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         rng.bit_generator.state = json.loads(ck["rng"])
         torch.set_rng_state(ck["torch_rng"])
         log(f"resumed from {last} at step {start}")
+    elif init_from is not None:
+        _copy_condition(net, init_from)
+        start = cfg.vision_steps
+        log(f"vision encoder, task and segment embeddings from {init_from} (frozen); "
+            "training the text projection and the decoder only")
     metrics_path = run_dir / "metrics.jsonl"
     if not resume:
         metrics_path.unlink(missing_ok=True)  # a fresh run starts a fresh record
@@ -273,7 +306,8 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         save_checkpoint(last, "controller", mcfg.to_dict(), net.state_dict(),
                         optimizer_vision=opt_v.state_dict(), optimizer_decoder=opt_d.state_dict(),
                         step=done, elapsed=time.perf_counter() - t0,
-                        rng=json.dumps(rng.bit_generator.state), torch_rng=torch.get_rng_state())
+                        rng=json.dumps(rng.bit_generator.state), torch_rng=torch.get_rng_state(),
+                        keep_condition=keep)
 
     def record(rec: dict[str, float]) -> None:
         with metrics_path.open("a") as f:
@@ -308,7 +342,9 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
                 save(done)
         bar.close()
         start = cfg.vision_steps
-    for p in net.vision.parameters():
+    frozen = [p for p in net.parameters()
+              if id(p) not in {id(q) for q in _decoder_params(net, keep)}]
+    for p in frozen:
         p.requires_grad_(False)
     precompute_vision(net, data, log)
     bar = Progress(total, "train controller 2/2 decoder", start=start)
@@ -320,7 +356,7 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         loss, parts, _ = losses(net, data.batch(rows), pad_id)
         opt_d.zero_grad(set_to_none=True)
         loss.backward()
-        torch.nn.utils.clip_grad_norm_(_decoder_params(net), 1.0)
+        torch.nn.utils.clip_grad_norm_(_decoder_params(net, keep), 1.0)
         opt_d.step()
         done = step + 1
         bar.update(done, loss=loss.item())
@@ -335,13 +371,14 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         if done % cfg.save_every == 0 or done == total:
             save(done)
     bar.close()
-    for p in net.vision.parameters():
+    for p in frozen:
         p.requires_grad_(True)
     final["train_seconds"] = round(time.perf_counter() - t0, 1)
     final["parameters"] = net.parameter_count()
     if out is not None:
         save_checkpoint(out, "controller", mcfg.to_dict(),
                         {k: v.clone() for k, v in net.state_dict().items()},
-                        metrics=final, train_config=dict(cfg.__dict__))
+                        metrics=final, train_config={**cfg.__dict__,
+                                                     "init_from": str(init_from) if keep else None})
         log(f"wrote {out}")
     return final

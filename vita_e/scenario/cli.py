@@ -17,7 +17,7 @@ def _config(args: argparse.Namespace):  # -> RuntimeConfig
 
 
 def cmd_scenario_run(args: argparse.Namespace) -> int:
-    from vita_e.scenario.runner import ScenarioSession
+    from vita_e.scenario.runner import ScenarioSession, load_models
     from vita_e.scenario.schema import load_scenario
     from vita_e.scenario.table import render_table, summarise
 
@@ -35,7 +35,7 @@ def cmd_scenario_run(args: argparse.Namespace) -> int:
         if not espeak_available():
             raise InputError("--audio: espeak-ng is not installed (Debian: apt-get install espeak-ng)")
     out = Path(args.out)
-    session = ScenarioSession(config=_config(args))
+    session = ScenarioSession(load_models(args.controller, args.expert), config=_config(args))
     results = []
     try:
         for scn in scenarios:
@@ -76,6 +76,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--video", action="store_true", help="write camera.mp4 per trial")
     q.add_argument("--audio", action="store_true", help="render speech.wav with espeak-ng")
     q.add_argument("--no-picture", action="store_true", help="skip the timeline PNG")
+    q.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
+    q.add_argument("--expert", default=None, help="action expert checkpoint (default: shipped)")
     q.add_argument("--json", action="store_true")
     q.set_defaults(func=cmd_scenario_run)
 
