@@ -42,6 +42,8 @@ MODES = ("dual", "chunk_halt", "sequential")
 def _metric(rec: RunRecord, metric: str, label: str, task: str | None, limit: float
             ) -> tuple[float, bool]:
     """(value, reached) for one trial."""
+    if label not in {i.label for i in rec.inputs}:  # the timeline never got there
+        return limit, False
     inp = rec.input(label)
     if metric in ("stop_commanded_s", "stopped_s"):
         halt = rec.robot_stop_after(inp.t)  # robot.stop() itself (a baseline may defer it)

@@ -74,6 +74,19 @@ def test_same_seed_same_trace_under_the_simulated_clock(session, tmp_path) -> No
     assert motion[0] != motion[2]  # another seed: another scene and other expert noise
 
 
+def test_a_timeline_that_never_gets_there_fails_its_expectations_without_crashing(
+        session, tmp_path) -> None:
+    f = tmp_path / "stuck.yaml"
+    f.write_text("name: stuck\nkind: emergency_stop\nmax_seconds: 2\ntimeline:\n"
+                 "  - {at: 0.2, say: \"What do you see?\", label: q}\n"
+                 "  - {when: retracting, say: \"Stop!\", label: stop}\n"
+                 "expect:\n  - {type: halted, after: stop}\n")
+    r = session.run(load_scenario(f), 0, picture=False)
+    assert not r.success
+    assert any("never said" in x for x in r.failures)
+    assert any("timeline stopped at step 2" in x for x in r.failures)
+
+
 def test_scenario_run_json_contract(tmp_path, capsys) -> None:
     path = ROOT / "spec" / "scenarios" / "voice_interruption.yaml"
     assert main(["scenario", "run", str(path), "--json", "--out", str(tmp_path),

@@ -207,9 +207,17 @@ def judge(rec: RunRecord, scenario: sc.Scenario) -> tuple[list[Verdict], dict[st
     """Every expectation, plus the implicit ones: no monitor violation, no fault."""
     verdicts: list[Verdict] = []
     metrics: dict[str, float] = {}
+    said = {i.label for i in rec.inputs}
     for e in scenario.expect:
+        if e.after is not None and e.after not in said:
+            verdicts.append(Verdict(e.type, e.after, False, f"{e.after!r} was never said "
+                                    "(the timeline stopped before it)"))
+            continue
         inp = rec.input(e.after) if e.after is not None else None
         if inp is None and e.type != "task_completed":
+            if not rec.inputs:
+                verdicts.append(Verdict(e.type, None, False, "no user input happened"))
+                continue
             inp = rec.inputs[-1]
         ok, why, m = JUDGES[e.type](rec, e, inp)  # type: ignore[operator]
         for k, v in m.items():

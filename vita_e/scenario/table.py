@@ -27,11 +27,21 @@ def summarise(results: Sequence[TrialResult]) -> dict[str, Any]:
     out = []
     for name, rs in by_name.items():
         keys = sorted({k for r in rs for k in r.metrics})
+        expectations: dict[str, list[int]] = {}
+        for r in rs:
+            for v in r.verdicts:
+                if v.type in ("monitor", "fault", "timeline"):
+                    continue
+                key = v.type if v.after is None else f"{v.type}({v.after})"
+                expectations.setdefault(key, [0, 0])
+                expectations[key][0] += v.passed
+                expectations[key][1] += 1
         out.append({
             "name": name, "kind": rs[0].kind, "trials": len(rs),
             "successes": sum(r.success for r in rs),
             "success_rate": round(sum(r.success for r in rs) / len(rs), 4),
             "metrics": {k: _stats([r.metrics[k] for r in rs if k in r.metrics]) for k in keys},
+            "expectations": {k: f"{a}/{b}" for k, (a, b) in expectations.items()},
             "failures": sorted({f for r in rs for f in r.failures})[:10],
         })
     return {"scenarios": out}
@@ -39,17 +49,27 @@ def summarise(results: Sequence[TrialResult]) -> dict[str, Any]:
 
 def render_table(summary: dict[str, Any]) -> str:
     rows = summary["scenarios"]
-    lines = [f"{'scenario':34} {'kind':20} {'success':>9}  rate"]
+    lines = [f"{'scenario':34} {'kind':20} {'success':>9}  rate    expectations met"]
     for s in rows:
+        exp = ", ".join(f"{k} {v}" for k, v in s.get("expectations", {}).items())
         lines.append(f"{s['name']:34} {s['kind']:20} {s['successes']:>4}/{s['trials']:<4} "
-                     f"{s['success_rate']:6.1%}")
+                     f"{s['success_rate']:6.1%}  {exp}")
     lines.append("")
-    lines.append("paper-style (Table: success rates on interactive tasks)")
+    lines.append("paper-style (Table: success rates on interactive tasks; whole trials)")
     for title, kind in PAPER_COLUMNS:
         ks = [s for s in rows if s["kind"] == kind]
         if ks:
             n, k = sum(s["trials"] for s in ks), sum(s["successes"] for s in ks)
-            lines.append(f"  {title:22} {k}/{n} ({k / n:.1%})")
+            extra = ""
+            if kind == "action_switching":  # the paper counts the switch; completion is ours
+                sw = [v for s in ks for e, v in s.get("expectations", {}).items()
+                      if e.startswith("switched")]
+                a = sum(int(v.split("/")[0]) for v in sw)
+                b = sum(int(v.split("/")[1]) for v in sw)
+                if b:
+                    extra = (f"   (switch executed: {a}/{b} = {a / b:.1%}; whole trial also "
+                             "needs the new task completed with [END])")
+            lines.append(f"  {title:22} {k}/{n} ({k / n:.1%}){extra}")
     conc = [s for s in rows if s["kind"] == "concurrency"]
     for s in conc:
         m = s["metrics"]
