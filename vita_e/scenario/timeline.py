@@ -38,16 +38,11 @@ def _spans(rec: RunRecord) -> dict[str, list[tuple[float, float, str, str]]]:
             loop_end.setdefault(c.item.epoch, c.t)
     for epoch, (model, task, t0) in rec.loops.items():
         lanes[f"Model {model} action"].append((t0, loop_end.get(epoch, end), "act", task))
-    retract_t: float | None = None
-    for c in rec.commands:
-        if isinstance(c.item, ev.Retract):
-            retract_t = c.t
     done = [s.t for s in rec.events if isinstance(s.item, ev.RetractionDone)]
     for c in rec.commands:
         if isinstance(c.item, ev.Retract):
             t1 = next((t for t in done if t >= c.t), end)
             lanes["Robot motion"].append((c.t, t1, "retract", "retract"))
-    del retract_t
     for c in rec.commands:
         if isinstance(c.item, ev.Halt):
             lanes["Robot motion"].append((c.t, c.t + rec.period, "stop", f"stop cat {c.item.category}"))
