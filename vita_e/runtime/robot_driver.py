@@ -73,14 +73,12 @@ class RobotDriver:
         self.buffer: ChunkInBuffer | None = None
         self._retraction: int | None = None
         self._deferred_stop: tuple[int, str] | None = None
-        self.task: str | None = None
 
     # ---- commands from the core ------------------------------------------------
     def start_task(self, instruction: str) -> None:
         """A new action loop: release a latched stop (never moves by itself), new stack."""
         self.robot.resume()
         self.robot.begin_task(instruction)
-        self.task = instruction
 
     def execute(self, model: str, epoch: int, index: int, actions: np.ndarray, skip: int) -> None:
         if self._deferred_stop is not None:
@@ -111,14 +109,11 @@ class RobotDriver:
         self._deferred_stop = None
         self._retraction = None
         self.robot.stop(category)
-        if self.task is not None:
-            self.task = None
 
     def retract(self, retraction: int) -> bool:
         self.buffer = None
         self._retraction = retraction
-        ok = self.robot.start_retraction()
-        return ok
+        return self.robot.start_retraction()
 
     def cancel_loop(self, model: str, epoch: int) -> None:
         b = self.buffer

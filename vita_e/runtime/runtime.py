@@ -206,9 +206,7 @@ class Runtime:
         t_end = t + self.period
         if drv.deferred_stop is not None:
             self.record.robot_stops.append((t_end, drv.deferred_stop))
-        for e in drv.events:
-            if isinstance(e, ev.Fault):
-                self.record.faults.append({"t": round(t_end, 4), "model": None, "reason": e.reason})
+        for e in drv.events:  # a robot Fault is recorded by the core (FaultRecorded)
             self._deliver(e, t_end - 1e-6)
         for note in drv.notes:
             self.record.notes.append((t, note))
