@@ -326,18 +326,18 @@ class Runtime:
                 due = [(at, e) for at, e in self._inbox if at <= t + 1e-9]
                 self._inbox = [(at, e) for at, e in self._inbox if at > t + 1e-9]
             return due
-        out, jobs = [], []
+        return [(at, x if kind == "event" else x[0]) for at, kind, x
+                in self._pop_due(t, ("event", "result"))]
+
+    def _pop_due(self, t: float, kinds: tuple[str, ...]) -> list[tuple[float, str, Any]]:
+        """Simulated clock: take the heap items of ``kinds`` due by ``t``, in time order."""
+        due, rest = [], []
         while self._heap and self._heap[0][0] <= t + 1e-9:
             item = heapq.heappop(self._heap)
-            if item[2] == "event":
-                out.append((item[0], item[3]))
-            elif item[2] == "result":
-                out.append((item[0], item[3][0]))
-            else:
-                jobs.append(item)  # job starts run after the tick (_start_due_jobs)
-        for item in jobs:
+            (due if item[2] in kinds else rest).append(item)
+        for item in rest:  # back with their own sequence numbers: order is kept
             heapq.heappush(self._heap, item)
-        return out
+        return [(at, kind, x) for at, _, kind, x in due]
 
     # ---- model calls ------------------------------------------------------------------
     def _submit(self, job: Job) -> None:
@@ -360,16 +360,7 @@ class Runtime:
 
     def _start_due_jobs(self, t: float) -> None:
         """Simulated clock: run the calls due by ``t`` now, deliver their results later."""
-        due = []
-        while self._heap and self._heap[0][0] <= t + 1e-9 and self._heap[0][2] == "job":
-            due.append(heapq.heappop(self._heap)[3])
-        rest = []
-        while self._heap and self._heap[0][0] <= t + 1e-9:
-            item = heapq.heappop(self._heap)
-            (due.append(item[3]) if item[2] == "job" else rest.append(item))
-        for item in rest:
-            heapq.heappush(self._heap, item)
-        for job in due:
+        for _, _, job in self._pop_due(t, ("job",)):
             if job.cancelled.is_set():
                 continue
             if self._busy[job.model] > t + 1e-9:  # still busy: start when it is free

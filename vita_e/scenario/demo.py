@@ -19,7 +19,7 @@ DEMO_FILE = Path(__file__).resolve().parent.parent / "spec_data" / "demo.yaml"
 
 def narrator(stream=None):  # -> callable(rt, seen) -> seen
     """Print what happens as it happens: user input, decisions, speech, robot commands."""
-    state = {"inputs": 0}
+    state = {"inputs": 0, "events": 0}
 
     def say(t: float, who: str, what: str) -> None:
         print(f"[{t:6.2f}s] {who:<18} {what}", file=stream or sys.stdout, flush=True)
@@ -30,7 +30,6 @@ def narrator(stream=None):  # -> callable(rt, seen) -> seen
             i = rec.inputs[state["inputs"]]
             say(i.t, "user", f'"{i.text}"' if i.kind == "utterance" else i.kind.upper())
             state["inputs"] += 1
-        roles = rt.core.view()["roles"]
         for c in rec.commands[seen:]:
             x = c.item
             if isinstance(x, ev.Decided) and x.model is not None:
@@ -49,10 +48,10 @@ def narrator(stream=None):  # -> callable(rt, seen) -> seen
                 say(c.t, "robot", f"STOP (category {x.category}, {x.reason})")
             elif isinstance(x, ev.FaultRecorded):
                 say(c.t, "fault", x.reason)
-        for e in rec.events[-8:]:
-            if isinstance(e.item, ev.RetractionDone) and e.t >= rt.now - rt.period:
+        for e in rec.events[state["events"]:]:
+            if isinstance(e.item, ev.RetractionDone):
                 say(e.t, "robot", "retraction done")
-        del roles
+        state["events"] = len(rec.events)
         return len(rec.commands)
 
     return narrate
