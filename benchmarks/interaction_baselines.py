@@ -54,10 +54,8 @@ def _metric(rec: RunRecord, metric: str, label: str, task: str | None, limit: fl
         still = rec.first_stopped_after(halt)
         return (still - inp.t, True) if still is not None else (limit - inp.t, False)
     if metric == "voice_while_acting_s":
-        d = rec.decided(inp.uid or -1)
-        speaks = [c.t for c in rec.commands if isinstance(c.item, ev.Speak) and d is not None
-                  and c.item.turn == d.turn]
-        return (speaks[0] - inp.t, True) if speaks else (limit - inp.t, False)
+        started = rec.answer_start(inp.uid or -1)
+        return (started - inp.t, True) if started is not None else (limit - inp.t, False)
     if metric == "switch_s":
         loops = [(ep, t) for ep, (_, name, t) in rec.loops.items() if name == task and t >= inp.t]
         for ep, _ in loops:

@@ -122,16 +122,15 @@ def realtime(trials: int, controller: str | None = None, expert: str | None = No
                     if d is None:
                         continue
                     if d.outcome == "halted":
-                        h = [c.t for c in rec.commands if isinstance(c.item, ev.Halt) and c.t >= inp.t]
+                        halt = rec.first(ev.Halt, inp.t)
                         first = next(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
                                      and e.item.turn == d.turn)
-                        stop.append(h[0] - inp.t)
+                        stop.append(halt.t - inp.t)
                         ctrl_decision.append(first - inp.t)  # [HALT] is its first piece
-                    speaks = [c.t for c in rec.commands if isinstance(c.item, ev.Speak)
-                              and c.item.turn == d.turn]
-                    if d.outcome == "answered" and speaks:
+                    started = rec.answer_start(inp.uid or -1)
+                    if d.outcome == "answered" and started is not None:
                         acting = any(t <= inp.t for _, _, t in rec.loops.values())
-                        (voice_acting if acting else voice_idle).append(speaks[0] - inp.t)
+                        (voice_acting if acting else voice_idle).append(started - inp.t)
     finally:
         session.close()
     lat = np.asarray(lateness)

@@ -17,10 +17,7 @@ from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
 
 
 def first(rt: Runtime, kind: type, after: float = 0.0, pred=None):
-    for c in rt.record.commands:
-        if isinstance(c.item, kind) and c.t >= after - 1e-9 and (pred is None or pred(c.item)):
-            return c
-    return None
+    return rt.record.first(kind, after, pred)
 
 
 def halt_epoch(rt: Runtime) -> int:

@@ -69,6 +69,21 @@ class RunRecord:
                 return i
         raise KeyError(label)
 
+    def first(self, kind: type, after: float = 0.0, pred: Any = None) -> Stamped | None:
+        """The first command of ``kind`` at or after ``after`` (and matching ``pred``)."""
+        for c in self.commands:
+            if isinstance(c.item, kind) and c.t >= after - 1e-9 and (pred is None or pred(c.item)):
+                return c
+        return None
+
+    def answer_start(self, uid: int) -> float | None:
+        """When the spoken answer to utterance ``uid`` started playing (None: never)."""
+        d = self.decided(uid)
+        if d is None or d.turn is None:
+            return None
+        c = self.first(ev.Speak, pred=lambda x: x.turn == d.turn)
+        return c.t if c is not None else None
+
     def commands_of(self, kind: type, after: float = -1.0) -> list[Stamped]:
         return [c for c in self.commands if isinstance(c.item, kind) and c.t >= after - 1e-9]
 

@@ -17,22 +17,9 @@ from vita_e.scenario import schema as sc
 Result = tuple[bool, str, dict[str, float]]
 
 
-def _speak_of(rec: RunRecord, uid: int) -> tuple[float, ev.Speak] | None:
-    """When the answer to utterance ``uid`` started playing."""
-    d = rec.decided(uid)
-    if d is None or d.turn is None:
-        return None
-    for c in rec.commands:
-        if isinstance(c.item, ev.Speak) and c.item.turn == d.turn:
-            return c.t, c.item
-    return None
-
-
 def _first(rec: RunRecord, kind: type, after: float, pred: Any = None) -> float | None:
-    for c in rec.commands:
-        if isinstance(c.item, kind) and c.t >= after - 1e-9 and (pred is None or pred(c.item)):
-            return c.t
-    return None
+    c = rec.first(kind, after, pred)
+    return c.t if c is not None else None
 
 
 def _progress(rec: RunRecord, t0: float, t1: float) -> float:
@@ -41,11 +28,11 @@ def _progress(rec: RunRecord, t0: float, t1: float) -> float:
 
 
 def answered(rec: RunRecord, e: sc.Answered, inp: UserInput) -> Result:
-    got = _speak_of(rec, inp.uid or -1)
-    if got is None:
+    started = rec.answer_start(inp.uid or -1)
+    if started is None:
         d = rec.decided(inp.uid or -1)
         return False, f"{inp.label!r} got no spoken answer (decision {d.outcome if d else None})", {}
-    lat = got[0] - inp.t
+    lat = started - inp.t
     m = {"voice_latency_s": lat}
     if lat > e.within_s:
         return False, f"answer to {inp.label!r} after {lat:.2f} s > {e.within_s} s", m
