@@ -20,6 +20,7 @@ _COMMAND_MODULES: tuple[str, ...] = (
     "vita_e.robot.cli",
     "vita_e.policy.cli",
     "vita_e.scenario.cli",
+    "vita_e.server.cli",
 )
 
 

@@ -21,6 +21,8 @@ Only chunks of the live loop blend; a halt, a new loop or a retraction clears th
 
 from __future__ import annotations
 
+import time
+from collections import deque
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -73,6 +75,11 @@ class RobotDriver:
         self.buffer: ChunkInBuffer | None = None
         self._retraction: int | None = None
         self._deferred_stop: tuple[int, str] | None = None
+        # wall time at which the robot reached each recent tick (an observation of tick k
+        # shows the state then): how old a chunk's observation is when the chunk arrives
+        self._tick_wall: dict[int, float] = {}
+        self.chunk_ages: deque[float] = deque(maxlen=2000)  # s, observation -> chunk here
+        self.stop_walls: deque[tuple[float, int]] = deque(maxlen=200)  # (perf_counter, category)
 
     # ---- commands from the core ------------------------------------------------
     def start_task(self, instruction: str) -> None:
@@ -80,9 +87,19 @@ class RobotDriver:
         self.robot.resume()
         self.robot.begin_task(instruction)
 
-    def execute(self, model: str, epoch: int, index: int, actions: np.ndarray, skip: int) -> None:
+    def execute(self, model: str, epoch: int, index: int, actions: np.ndarray,
+                obs_tick: int | None = None, *, skip: int | None = None) -> None:
+        """Run a chunk computed from the observation of robot tick ``obs_tick``: it starts
+        at its action for now, ``skip`` = ticks since then (given directly in tests)."""
         if self._deferred_stop is not None:
             return  # a stop is pending; nothing new starts
+        if skip is None:
+            if obs_tick is None:
+                raise ValueError("execute needs obs_tick or skip")
+            skip = self.robot.observe(render=False).tick - obs_tick
+            seen = self._tick_wall.get(obs_tick)
+            if seen is not None:
+                self.chunk_ages.append(time.perf_counter() - seen)
         skip = int(min(max(skip, 0), len(actions) - 1))
         older: tuple[tuple[np.ndarray, int], ...] = ()
         b = self.buffer
@@ -109,6 +126,7 @@ class RobotDriver:
         self._deferred_stop = None
         self._retraction = None
         self.robot.stop(category)
+        self.stop_walls.append((time.perf_counter(), category))
 
     def retract(self, retraction: int) -> bool:
         self.buffer = None
@@ -130,6 +148,10 @@ class RobotDriver:
             b.position += 1
             out.moved = True
         report = self.robot.step(action)
+        self._tick_wall[report.tick] = time.perf_counter()
+        if len(self._tick_wall) > 400:
+            for k in sorted(self._tick_wall)[:200]:
+                del self._tick_wall[k]
         if b is not None and b.position >= len(b.actions):
             self.buffer = None
             out.events.append(ev.ChunkExecuted(b.model, b.epoch, b.index))  # type: ignore[arg-type]

@@ -25,7 +25,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any, Literal
+from typing import IO, Any, Literal, Protocol
 
 import numpy as np
 
@@ -38,7 +38,7 @@ from vita_e.robot.protocol import Observation, Robot
 from vita_e.runtime.clock import Clock, RealClock, SimClock
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
-from vita_e.runtime.robot_driver import RobotDriver
+from vita_e.runtime.robot_driver import DriverTick, RobotDriver
 from vita_e.runtime.speech import SpeechChannel
 from vita_e.runtime.workers import (
     ChunkResult,
@@ -78,6 +78,35 @@ class RuntimeConfig:
             raise ValueError(f"mode {self.mode!r} must be one of {', '.join(MODES)}")
 
 
+class RobotLink(Protocol):
+    """How the runtime reaches the robot's chunk buffer: :class:`RobotDriver` when the
+    robot is in this process, a network link when it is a remote client
+    (:mod:`vita_e.server.link`)."""
+
+    @property
+    def buffer(self) -> object | None:
+        """The chunk being executed (None: the robot has no plan)."""
+        ...
+
+    def start_task(self, instruction: str) -> None: ...
+
+    def execute(self, model: str, epoch: int, index: int, actions: np.ndarray,
+                obs_tick: int) -> None:
+        """Run this chunk, computed from the observation of robot tick ``obs_tick``."""
+        ...
+
+    def halt(self, category: int, reason: str, immediate: bool = False) -> bool: ...
+
+    def retract(self, retraction: int) -> bool: ...
+
+    def cancel_loop(self, model: str, epoch: int) -> None: ...
+
+    def step(self) -> DriverTick: ...
+
+
+CommandHook = Any  # Callable[[ev.Command, Runtime], None]
+
+
 class Runtime:
     """Two model instances behind one core, a robot and a speech channel.
 
@@ -87,7 +116,11 @@ class Runtime:
 
     def __init__(self, models: Sequence[ModelInstance], robot: Robot, *,
                  config: RuntimeConfig | None = None, spec: Spec | None = None,
-                 trace: str | Path | IO[str] | None = None) -> None:
+                 trace: str | Path | IO[str] | None = None, link: RobotLink | None = None,
+                 on_command: CommandHook | None = None) -> None:
+        """``link``: how chunks and stops reach the robot (default: a :class:`RobotDriver`
+        on ``robot`` in this process). ``on_command(command, runtime)`` is called after each
+        command the core gives has been carried out (the server forwards speech with it)."""
         if len(models) != 2:
             raise ValueError(f"the runtime needs two model instances (I and II), got {len(models)}")
         self.config = config or RuntimeConfig()
@@ -95,8 +128,10 @@ class Runtime:
         self.core = Core(self.spec)
         self.monitor = Monitor(self.spec)
         self.robot = robot
-        self.driver = RobotDriver(robot, "between_chunks" if self.config.mode == "chunk_halt"
-                                  else "immediate", ensemble=self.config.ensemble)
+        self.driver: RobotLink = link if link is not None else RobotDriver(
+            robot, "between_chunks" if self.config.mode == "chunk_halt" else "immediate",
+            ensemble=self.config.ensemble)
+        self._on_command = on_command
         self.instances = {"I": models[0], "II": models[1]}
         timing = self.spec.timing
         self.period = 1.0 / timing.control_hz
@@ -172,6 +207,11 @@ class Runtime:
         """The e-stop input: no model is involved. The stop is commanded at the next tick."""
         self.record.inputs.append(UserInput(label or "estop", self.now, self.tick, "estop"))
         self._deliver(ev.EStop())
+
+    def report_fault(self, reason: str) -> None:
+        """The robot, or the link to it, failed (a dropped client, a silent robot): the core
+        stops the robot as the spec says, and the fault is recorded with ``reason``."""
+        self._deliver(ev.Fault(None, reason))
 
     def reset_estop(self, label: str | None = None) -> None:
         self.record.inputs.append(UserInput(label or "estop_reset", self.now, self.tick,
@@ -256,6 +296,8 @@ class Runtime:
         for c in commands:
             self.record.commands.append(Stamped(self.now, self.tick, c))
             self._dispatch(c)
+            if self._on_command is not None:
+                self._on_command(c, self)
         for v in violations:
             self.record.violations.append({"t": round(self.now, 4), "invariant": v.invariant,
                                            "detail": v.detail})
@@ -294,7 +336,7 @@ class Runtime:
             result = self._chunks.pop((c.model, c.epoch, c.index), None)
             if result is not None and result.actions is not None:
                 self.driver.execute(c.model, c.epoch, c.index, result.actions,
-                                    skip=self.tick - result.obs_tick)
+                                    obs_tick=result.obs_tick)
         elif isinstance(c, ev.Halt):
             if self.driver.halt(c.category, c.reason):
                 self.record.robot_stops.append((now, c.category))
@@ -505,4 +547,4 @@ class Runtime:
         return any(s != "idle" for s in states) or self.speech.speaking
 
 
-__all__ = ["Runtime", "RuntimeConfig", "MODES"]
+__all__ = ["Runtime", "RuntimeConfig", "RobotLink", "MODES"]

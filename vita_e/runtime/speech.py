@@ -100,6 +100,26 @@ def espeak_available() -> bool:
     return shutil.which("espeak-ng") is not None
 
 
+def synthesize(text: str, words_per_second: float = 2.5, sample_rate: int = 22050,
+               exe: str | None = None) -> tuple[np.ndarray, int] | None:
+    """``text`` spoken by espeak-ng as int16 mono samples at ``sample_rate``
+    (None when espeak-ng is not installed)."""
+    exe = exe or shutil.which("espeak-ng")
+    if exe is None:
+        return None
+    with tempfile.TemporaryDirectory() as tmp:
+        f = Path(tmp) / "speech.wav"
+        subprocess.run([exe, "-s", str(int(words_per_second * 60)), "-w", str(f), text],
+                       check=True, capture_output=True, timeout=30)
+        with wave.open(str(f)) as w:
+            rate = w.getframerate()
+            pcm = np.frombuffer(w.readframes(w.getnframes()), dtype=np.int16)
+    if rate != sample_rate:  # nearest-sample resampling is enough for a log
+        idx = (np.arange(int(len(pcm) * sample_rate / rate)) * rate / sample_rate)
+        pcm = pcm[idx.astype(int)]
+    return pcm, sample_rate
+
+
 def render_wav(segments: list[SpeechSegment], path: str | Path, duration: float,
                words_per_second: float, sample_rate: int = 22050) -> Path:
     """Render every segment with espeak-ng and place it at its start time in one WAV,
@@ -109,25 +129,16 @@ def render_wav(segments: list[SpeechSegment], path: str | Path, duration: float,
         raise InputError(f"--audio {path}: espeak-ng is not installed "
                          "(Debian: apt-get install espeak-ng)")
     out = np.zeros(int((duration + 5.0) * sample_rate), dtype=np.int16)
-    with tempfile.TemporaryDirectory() as tmp:
-        for seg in segments:
-            if not seg.words:
-                continue
-            f = Path(tmp) / f"{seg.stream}.wav"
-            subprocess.run([exe, "-s", str(int(words_per_second * 60)), "-w", str(f), seg.text],
-                           check=True, capture_output=True, timeout=30)
-            with wave.open(str(f)) as w:
-                rate = w.getframerate()
-                pcm = np.frombuffer(w.readframes(w.getnframes()), dtype=np.int16)
-            if rate != sample_rate:  # nearest-sample resampling is enough for a log
-                idx = (np.arange(int(len(pcm) * sample_rate / rate)) * rate / sample_rate)
-                pcm = pcm[idx.astype(int)]
-            if seg.cut_at is not None:
-                pcm = pcm[: max(0, int((seg.cut_at - seg.start) * sample_rate))]
-            a = int(seg.start * sample_rate)
-            n = min(len(pcm), len(out) - a)
-            if n > 0:
-                out[a:a + n] = pcm[:n]
+    for seg in segments:
+        if not seg.words:
+            continue
+        pcm = synthesize(seg.text, words_per_second, sample_rate, exe)[0]  # type: ignore[index]
+        if seg.cut_at is not None:
+            pcm = pcm[: max(0, int((seg.cut_at - seg.start) * sample_rate))]
+        a = int(seg.start * sample_rate)
+        n = min(len(pcm), len(out) - a)
+        if n > 0:
+            out[a:a + n] = pcm[:n]
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     with wave.open(str(p), "wb") as w:
@@ -138,4 +149,4 @@ def render_wav(segments: list[SpeechSegment], path: str | Path, duration: float,
     return p
 
 
-__all__ = ["SpeechChannel", "SpeechSegment", "render_wav", "espeak_available"]
+__all__ = ["SpeechChannel", "SpeechSegment", "render_wav", "synthesize", "espeak_available"]

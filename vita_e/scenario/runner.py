@@ -67,10 +67,15 @@ def _condition(rt: Runtime, cond: str) -> bool:
     raise ValueError(cond)
 
 
-class _Timeline:
-    """Fires the scenario's steps in order as their triggers come true."""
+class Timeline:
+    """Fires the scenario's steps in order as their triggers come true.
 
-    def __init__(self, steps: tuple[Step, ...]) -> None:
+    ``rt`` is the runtime, or anything with its ``now``, ``tick``, ``period``, ``say``,
+    ``press_estop``, ``reset_estop`` and ``record.decided`` (the robot client);
+    ``condition(rt, name)`` reads a ``when`` condition off it."""
+
+    def __init__(self, steps: tuple[Step, ...], condition: Any = None) -> None:
+        self.condition = condition or _condition
         self.steps = list(steps)
         self.i = 0
         self.armed_at: float | None = None  # when the current step's trigger held
@@ -102,7 +107,7 @@ class _Timeline:
                 elif s.at_tick is not None:
                     hold = rt.tick >= s.at_tick
                 elif s.when is not None:
-                    hold = self._settled(rt) and _condition(rt, s.when)
+                    hold = self._settled(rt) and self.condition(rt, s.when)
                 else:
                     hold = True
                 if not hold:
@@ -165,7 +170,7 @@ class ScenarioSession:
 
             cfg = replace(cfg, frame_every=2)
         rt = Runtime(self.models, robot, config=cfg, spec=self.spec, trace=trace_path)
-        timeline = _Timeline(scenario.timeline)
+        timeline = Timeline(scenario.timeline)
         idle_since: float | None = None
         seen = 0
         try:

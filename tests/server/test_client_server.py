@@ -1,0 +1,146 @@
+"""The robot client against the server over loopback: chunks run from the client's buffer
+at 20 Hz, a halt lands at the next tick, the watchdog stops the robot on its own when
+the server goes silent or the connection drops, and nothing from the dead turn runs."""
+
+from __future__ import annotations
+
+import json
+
+from tests.server.conftest import Proxy, make_server
+from vita_e.server.client import ClientConfig, RobotClient
+from vita_e.server.server import ServerThread
+
+
+def _acting(c: RobotClient) -> bool:
+    return c.task is not None and c.driver.buffer is not None
+
+
+def test_a_task_runs_from_the_clients_buffer_and_stop_lands_at_the_next_tick(server, robot):
+    c = RobotClient(robot, ClientConfig(url=server.url))
+    c.connect()
+    c.say("pick up the can")
+    marks: dict[str, int] = {}
+
+    def script(cl: RobotClient) -> bool:
+        if "stop" not in marks and _acting(cl) and cl.record.chunks >= 8:
+            marks["stop"] = cl.tick
+            cl.say("stop")
+        return cl.tick > marks.get("stop", 10**9) + 30 or cl.tick > 400
+
+    rec = c.run(stop_when=script)
+    assert "stop" in marks, "the task never started"
+    assert rec.decisions == {"1": "acted", "2": "halted"}
+    moved_before = [t for t in rec.moved_ticks if t < marks["stop"]]
+    assert len(moved_before) >= 10  # the arm moved from the server's chunks
+    halt = next(h for h in rec.halts if h["cause"].startswith("server"))
+    # the standby's [HALT] decision + one round trip, then the next tick
+    assert halt["tick"] - marks["stop"] <= 4, halt
+    assert not [t for t in rec.moved_ticks if t > halt["tick"]]  # nothing after the halt
+    assert any(s.get("cut") for s in rec.speech)  # the confirmation was cut by the stop
+    assert not rec.watchdog and not rec.errors
+
+
+def test_estop_stops_the_robot_on_the_client_in_the_same_tick(server, robot):
+    c = RobotClient(robot, ClientConfig(url=server.url))
+    c.connect()
+    c.say("pick up the can")
+    marks: dict[str, int] = {}
+
+    def script(cl: RobotClient) -> bool:
+        if "estop" not in marks and _acting(cl) and cl.record.chunks >= 3:
+            marks["estop"] = cl.tick
+            cl.press_estop()
+        return cl.tick > marks.get("estop", 10**9) + 20 or cl.tick > 400
+
+    rec = c.run(stop_when=script)
+    first = rec.halts[0]
+    assert first["category"] == 0 and first["cause"] == "e-stop input"
+    assert first["tick"] == marks["estop"]  # no network in the e-stop path
+    assert not [t for t in rec.moved_ticks if t >= first["tick"]]
+
+
+def test_the_watchdog_stops_a_robot_whose_server_goes_silent(server, robot):
+    proxy = Proxy(server.server.port)
+    try:
+        c = RobotClient(robot, ClientConfig(url=proxy.url))
+        c.connect()
+        c.say("pick up the can")
+        marks: dict[str, int] = {}
+
+        def script(cl: RobotClient) -> bool:
+            if "freeze" not in marks and _acting(cl) and cl.record.chunks >= 4:
+                marks["freeze"] = cl.tick
+                proxy.freeze()
+            return cl.tick > marks.get("freeze", 10**9) + 25 or cl.tick > 400
+
+        rec = c.run(stop_when=script)
+    finally:
+        proxy.close()
+    assert rec.watchdog, "the watchdog never tripped"
+    trip = rec.watchdog[0]
+    assert trip["category"] == 2 and "silent" in trip["cause"]
+    # 5 ticks of silence (250 ms) + the tick that notices it
+    assert trip["tick"] - marks["freeze"] <= c.watchdog_ticks + 2, (trip, marks)
+    assert not [t for t in rec.moved_ticks if t > trip["tick"]]
+
+
+def test_a_dropped_connection_stops_the_robot_and_nothing_from_the_dead_turn_runs(tmp_path, robot):
+    with ServerThread(make_server(tmp_path)) as st:
+        proxy = Proxy(st.server.port)
+        try:
+            c = RobotClient(robot, ClientConfig(url=proxy.url, reconnect_every_s=0.2))
+            c.connect()
+            c.say("pick up the can")
+            marks: dict[str, int] = {}
+
+            def script(cl: RobotClient) -> bool:
+                if "cut" not in marks and _acting(cl) and cl.record.chunks >= 4:
+                    marks["cut"] = cl.tick  # mid-chunk: the buffer is not empty
+                    proxy.cut()
+                if "cut" in marks and "again" not in marks and len(cl.record.connects) >= 2 \
+                        and cl.tick > marks["cut"] + 20:
+                    marks["again"] = cl.tick
+                    cl.say("pick up the can")  # a new instruction after the reconnect
+                return cl.tick > marks.get("again", 10**9) + 40 or cl.tick > 600
+
+            rec = c.run(stop_when=script)
+        finally:
+            proxy.close()
+    assert "cut" in marks and "again" in marks, marks
+    trip = rec.watchdog[0]
+    assert trip["category"] == 1 and "connection lost" in trip["cause"]
+    assert trip["tick"] - marks["cut"] <= c.watchdog_ticks + 1
+    dead = [t for t in rec.moved_ticks if trip["tick"] < t < marks["again"]]
+    assert not dead, f"moved at ticks {dead} between the drop and the new instruction"
+    # the new instruction started a new task (a new session on the server) that ran
+    assert rec.tasks[-1]["t"] > marks["again"] * c.period - 1e-6
+    assert [t for t in rec.moved_ticks if t > marks["again"]]
+    # the server recorded why the first session ended
+    first = json.loads((tmp_path / "session-1" / "record.json").read_text())
+    assert any("connection lost" in f["reason"] for f in first["faults"])
+
+
+def test_after_an_estop_no_task_chunk_or_retraction_moves_the_robot_until_reset(robot):
+    """The client alone (no server: messages applied by hand, as they would arrive)."""
+    import numpy as np
+
+    from vita_e.server import messages as m
+
+    c = RobotClient(robot, ClientConfig(url="ws://127.0.0.1:9"))
+    c._apply(m.TaskMsg(model="I", epoch=1, instruction="pick up the can"))
+    c.press_estop()
+    c._apply_inputs()
+    assert c.estopped and robot.mode.value == "stopped"
+    late = [m.TaskMsg(model="I", epoch=1, instruction="pick up the can"),  # in flight
+            m.ChunkMsg(model="I", epoch=1, index=1, obs_tick=0,
+                       actions=np.zeros((16, 8), np.float32)),
+            m.RetractMsg(retraction=1)]
+    for msg in late:
+        c._apply(msg)
+    assert c.task is None and c.driver.buffer is None
+    assert [r["why"] for r in c.record.refused_chunks] == [
+        "task refused: e-stop latched", "e-stop latched", "retraction refused: robot stopped"]
+    c.reset_estop()
+    c._apply_inputs()
+    c._apply(m.TaskMsg(model="II", epoch=2, instruction="pick up the can"))  # a new task
+    assert c.task == ("II", 2) and not c.estopped

@@ -1,0 +1,244 @@
+"""The server over loopback with raw websocket clients: metadata, /healthz, the API key,
+bad frames of every kind, size and rate limits, and the one-robot policy. After each
+abuse the server keeps serving other clients. Every test is bounded in count and time."""
+
+from __future__ import annotations
+
+import threading
+import urllib.error
+import urllib.request
+
+import msgpack
+import numpy as np
+import pytest
+from websockets.exceptions import ConnectionClosed, InvalidStatus
+from websockets.sync.client import connect
+
+from tests.server.conftest import make_server
+from vita_e.server.server import ServerThread
+from vita_e.server.wire import decode, encode
+
+KEYS = {"action_dim", "state_dim", "chunk_size", "control_hz", "spec_version"}
+
+
+def _open(url: str, **kw):
+    ws = connect(url, open_timeout=5, legacy=True, **kw)
+    meta = decode(ws.recv(timeout=5))
+    return ws, meta
+
+
+def _reply(ws) -> dict:
+    """The next reply that is not a broadcast state."""
+    while True:
+        msg = decode(ws.recv(timeout=5))
+        if msg.get("kind") != "state":
+            return msg
+
+
+def _error(ws) -> dict:
+    """The next error reply (skipping broadcasts)."""
+    for _ in range(1000):
+        msg = decode(ws.recv(timeout=5))
+        if msg.get("kind") == "error":
+            return msg
+    raise AssertionError("no error reply")
+
+
+def _still_serving(url: str, **kw) -> None:
+    ws, meta = _open(url, **kw)
+    try:
+        assert meta["kind"] == "metadata"
+        ws.send(encode({"kind": "hello", "role": "observer"}))
+        ws.send(encode({"kind": "bogus"}))
+        assert _reply(ws)["code"] == "unknown_kind"
+    finally:
+        ws.close()
+
+
+def test_metadata_on_connect_and_healthz(server):
+    ws, meta = _open(server.url)
+    ws.close()
+    assert meta.keys() >= KEYS
+    assert meta["action_dim"] == 8 and meta["state_dim"] == 8 and meta["chunk_size"] == 16
+    assert meta["control_hz"] == 20 and meta["spec_version"] == "1.0"
+    with urllib.request.urlopen(f"http://127.0.0.1:{server.server.port}/healthz", timeout=5) as r:
+        assert r.status == 200 and r.read() == b"OK\n"
+
+
+@pytest.mark.parametrize("frame, code", [
+    (b"\xc1\xff\x00garbage", "malformed"),
+    ("a text frame", "text_frame"),
+    (msgpack.packb([1, 2, 3]), "not_a_map"),
+    (msgpack.packb({"text": "hi"}), "no_kind"),
+    (msgpack.packb({"kind": "teleport"}), "unknown_kind"),
+    (msgpack.packb({"kind": {"__ndarray__": True, "data": b"\0\0", "dtype": "|u1",
+                             "shape": [2]}}), "unknown_kind"),
+    (msgpack.packb({"kind": "estop", "x": {"__ndarray__": True, "data": b"",
+                                           "dtype": "x" * 3000, "shape": [0]}}), "bad_array"),
+    (msgpack.packb({"kind": "utterance", "text": 42}), "invalid"),
+    (msgpack.packb({"kind": "hello", "role": "admin"}), "invalid"),
+    (msgpack.packb({"kind": "observation", "tick": 1, "timestamp": 0.0, "state": "x",
+                    "velocity": []}), "invalid"),
+    (msgpack.packb({"kind": "observation", "tick": 1, "timestamp": 0.0, "velocity": [],
+                    "state": {"__ndarray__": True, "data": b"\0" * 3, "dtype": "<f4",
+                              "shape": [8]}}), "bad_array"),
+    (msgpack.packb({"kind": "observation", "tick": 1, "timestamp": 0.0, "velocity": [],
+                    "state": {"__ndarray__": True, "data": b"", "dtype": "|O",
+                              "shape": [0]}}), "bad_array"),
+])
+def test_a_bad_frame_gets_an_error_reply_and_the_server_keeps_serving(server, frame, code):
+    ws, _ = _open(server.url)
+    try:
+        ws.send(frame)
+        reply = _reply(ws)
+        assert reply["kind"] == "error" and reply["code"] == code, reply
+        ws.send(encode({"kind": "hello", "role": "observer"}))  # the same connection still works
+        ws.send(encode({"kind": "estop"}))
+        assert _reply(ws)["code"] == "not_robot"
+    finally:
+        ws.close()
+    _still_serving(server.url)
+
+
+def test_an_oversized_message_closes_that_connection_only(tmp_path):
+    with ServerThread(make_server(tmp_path, max_message_bytes=64 * 1024)) as st:
+        other, _ = _open(st.url)
+        ws, _ = _open(st.url)
+        ws.send(encode({"kind": "utterance", "text": "x", "audio": np.zeros(100_000, np.int16)}))
+        with pytest.raises(ConnectionClosed) as info:
+            for _ in range(5):
+                ws.recv(timeout=5)
+        assert info.value.rcvd is not None and info.value.rcvd.code == 1009
+        other.send(encode({"kind": "bogus"}))  # the other client is unaffected
+        assert _reply(other)["code"] == "unknown_kind"
+        other.close()
+        _still_serving(st.url)
+
+
+def test_a_flood_is_rate_limited_then_closed_and_others_are_served(tmp_path):
+    with ServerThread(make_server(tmp_path, rate_limit_per_s=50.0, rate_burst=20,
+                                  max_bad_frames=40)) as st:
+        ws, _ = _open(st.url)
+        ws.send(encode({"kind": "hello", "role": "observer"}))
+        codes: list[str] = []
+        closed: list[ConnectionClosed] = []
+
+        def read() -> None:  # a flooding client that also reads (else TCP backpressure)
+            try:
+                for _ in range(1000):
+                    codes.append(decode(ws.recv(timeout=10)).get("code", ""))
+            except ConnectionClosed as exc:
+                closed.append(exc)
+
+        reader = threading.Thread(target=read, daemon=True)
+        reader.start()
+        try:
+            for _ in range(400):  # bounded: the server closes long before this
+                ws.send(encode({"kind": "bogus"}))
+        except ConnectionClosed:
+            pass
+        reader.join(15)
+        assert closed and closed[0].rcvd is not None and closed[0].rcvd.code == 1008
+        assert "rate_limited" in codes, (codes, st.server.stats)
+        assert st.server.stats.rate_limited > 0
+        _still_serving(st.url)
+
+
+def test_the_api_key_is_required_when_set(tmp_path):
+    with ServerThread(make_server(tmp_path, api_key="s3cret")) as st:
+        with pytest.raises(InvalidStatus) as info:
+            connect(st.url, open_timeout=5, legacy=True)
+        assert info.value.response.status_code == 401
+        with pytest.raises(InvalidStatus):
+            connect(st.url, open_timeout=5, legacy=True,
+                    additional_headers={"Authorization": "Api-Key wrong"})
+        with urllib.request.urlopen(f"http://127.0.0.1:{st.server.port}/healthz", timeout=5) as r:
+            assert r.status == 200  # health needs no key
+        _still_serving(st.url, additional_headers={"Authorization": "Api-Key s3cret"})
+
+
+def test_one_robot_at_a_time_observers_watch_and_cannot_act(server, robot):
+    from vita_e.server.client import ClientConfig, RobotClient
+
+    observer, _ = _open(server.url)
+    observer.send(encode({"kind": "hello", "role": "observer"}))
+    c = RobotClient(robot, ClientConfig(url=server.url))
+    c.connect()
+    c.say("what do you see")
+    c.run(stop_when=lambda cl: bool(cl.record.speech) or cl.tick > 200)
+    # a second robot is refused while one is attached (the client above has closed: wait
+    # for its session to wind down, attach one by hand, and try a second)
+    assert server.server.session.ended.wait(5.0)
+    first, _ = _open(server.url)
+    first.send(encode({"kind": "hello", "role": "robot"}))
+    second, _ = _open(server.url)
+    second.send(encode({"kind": "hello", "role": "robot"}))
+    reply = _reply(second)
+    assert reply["code"] == "robot_attached"
+    with pytest.raises(ConnectionClosed) as info:
+        second.recv(timeout=5)
+    assert info.value.rcvd is not None and info.value.rcvd.code == 1013
+    assert server.server.stats.refused_robots == 1
+    # the observer got the broadcasts of the first session, and may not speak
+    kinds = set()
+    for _ in range(200):
+        kinds.add(decode(observer.recv(timeout=5))["kind"])
+        if {"speech", "state", "decision"} <= kinds:
+            break
+    assert {"speech", "state", "decision"} <= kinds
+    observer.send(encode({"kind": "utterance", "text": "pick up the can"}))
+    assert _error(observer)["code"] == "not_robot"
+    for ws in (observer, first):
+        ws.close()
+
+
+def test_the_cli_rejects_bad_arguments_in_one_line():
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "vita_e", "serve", "--port", "70000"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and r.stderr.strip().count("\n") == 0
+    assert "--port 70000" in r.stderr and "Traceback" not in r.stderr
+    r = subprocess.run([sys.executable, "-m", "vita_e", "client", "--server",
+                        "ws://127.0.0.1:9"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "cannot connect to ws://127.0.0.1:9" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_urllib_errors_are_http(server):
+    with pytest.raises(urllib.error.HTTPError):  # a plain GET elsewhere is not a websocket
+        urllib.request.urlopen(f"http://127.0.0.1:{server.server.port}/", timeout=5)
+
+
+def test_a_robot_observation_of_the_wrong_shape_is_refused(server):
+    ws, _ = _open(server.url)
+    try:
+        ws.send(encode({"kind": "hello", "role": "robot"}))
+        bad = {"kind": "observation", "tick": 1, "timestamp": 0.0,
+               "state": np.zeros(8, np.float32), "velocity": np.zeros(3, np.float32),
+               "images": {"front": np.zeros((32, 32, 3), np.uint8)}}
+        ws.send(encode(bad))
+        err = _error(ws)
+        assert err["code"] == "invalid" and "velocity" in err["message"]
+        ws.send(encode({**bad, "velocity": np.zeros(7, np.float32),
+                        "images": {"back": np.zeros((32, 32, 3), np.uint8)}}))
+        assert "unknown camera" in _error(ws)["message"]
+    finally:
+        ws.close()
+
+
+def test_a_robot_that_never_sends_an_image_is_told_and_disconnected(tmp_path):
+    with ServerThread(make_server(tmp_path, first_observation_s=0.5)) as st:
+        ws, _ = _open(st.url)
+        ws.send(encode({"kind": "hello", "role": "robot"}))
+        assert _error(ws)["code"] == "no_observation"
+        with pytest.raises(ConnectionClosed) as info:
+            for _ in range(50):
+                ws.recv(timeout=5)
+        assert info.value.rcvd is not None and info.value.rcvd.code == 1011
+        _still_serving(st.url)  # and the next robot may attach
+        ws2, _ = _open(st.url)
+        ws2.send(encode({"kind": "hello", "role": "robot"}))
+        assert _error(ws2)["code"] == "no_observation"  # a new session, not "attached"
+        ws2.close()

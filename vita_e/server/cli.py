@@ -1,0 +1,178 @@
+"""``vita-e serve``, ``vita-e client`` and ``vita-e protocol schema``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import signal
+import sys
+import threading
+from pathlib import Path
+
+from vita_e.errors import InputError, positive
+
+
+def _port(v: int) -> int:
+    if not 0 <= v <= 65535:
+        raise InputError(f"--port {v}: must be 0..65535")
+    return v
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    import asyncio
+
+    from vita_e.fsm.spec import load_spec
+    from vita_e.robot.embodiment import PANDA
+    from vita_e.scenario.runner import load_models
+    from vita_e.server.plain_policy import PlainPolicy, PolicyShape
+    from vita_e.server.server import ServerConfig, VitaServer
+
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
+    logging.getLogger("websockets").setLevel(logging.WARNING)
+    api_key = args.api_key or os.environ.get("VITA_E_API_KEY") or None
+    if args.host not in ("127.0.0.1", "localhost", "::1") and not api_key:
+        print(f"vita-e serve: warning: listening on {args.host} without an API key",
+              file=sys.stderr)
+    spec = load_spec(args.spec) if args.spec else load_spec()
+    emb = PANDA
+    config = ServerConfig(
+        host=args.host, port=_port(args.port), api_key=api_key,
+        max_message_bytes=positive(args.max_message_bytes, "--max-message-bytes", 2**30),
+        rate_limit_per_s=float(positive(args.rate_limit, "--rate-limit", 100000)),
+        rate_burst=2 * int(args.rate_limit),
+        observation_hz=float(positive(args.observation_hz, "--observation-hz", 1000)),
+        watchdog_ticks=positive(args.watchdog_ticks, "--watchdog-ticks", 1000),
+        out_dir=Path(args.out), audio=args.audio)
+    models = load_models(args.controller, args.expert)
+    policy_instance = load_models(args.controller, args.expert)[0]
+    dim = len(emb.joint_names) + 1
+    policy = PlainPolicy(policy_instance, PolicyShape(config.image_shape, dim, dim,
+                                                      policy_instance.expert.chunk_size))
+    server = VitaServer(models, spec, emb, policy=policy, config=config)
+
+    async def main() -> None:
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            loop.add_signal_handler(sig, server.shutdown)
+        ready = threading.Event()
+        task = asyncio.create_task(server.serve(ready))
+        while not ready.is_set() and not task.done():
+            await asyncio.sleep(0.05)
+        if ready.is_set():
+            print(f"vita-e serve: ws://{config.host}:{server.port} (healthz: "
+                  f"http://{config.host}:{server.port}/healthz); sessions in {config.out_dir}/",
+                  flush=True)
+        await task
+
+    try:
+        asyncio.run(main())
+    except OSError as exc:
+        print(f"vita-e serve: error: cannot listen on {args.host}:{args.port}: {exc.strerror}",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_client(args: argparse.Namespace) -> int:
+    from vita_e.robot.scene import make_scene
+    from vita_e.robot.sim import MujocoRobot
+    from vita_e.server.client import ClientConfig, ClientError, RobotClient
+
+    if args.robot != "mujoco":
+        raise InputError(f"--robot {args.robot!r}: only 'mujoco' is built in")
+    timeline = ()
+    objects, seed = ["can", "toy", "basket"], args.seed
+    if args.timeline:
+        from vita_e.scenario.schema import load_scenario
+
+        scn = load_scenario(args.timeline)
+        timeline, objects, seed = scn.timeline, list(scn.scene.objects), scn.scene.seed + seed
+        if args.seconds is None:  # a timeline whose trigger never holds still ends
+            args.seconds = scn.max_seconds
+    robot = MujocoRobot(make_scene(objects, seed))
+    client = RobotClient(robot, ClientConfig(url=args.server, api_key=args.api_key
+                                             or os.environ.get("VITA_E_API_KEY") or None,
+                                             echo=True))
+    try:
+        client.connect()
+        print(f"vita-e client: connected to {args.server}; robot {robot.embodiment.name}, "
+              f"scene {', '.join(objects)}", flush=True)
+        quit_ = threading.Event()
+        if not timeline:
+            print("type what the user says; 'estop', 'reset', 'quit'", flush=True)
+            threading.Thread(target=_stdin, args=(client, quit_), daemon=True).start()
+        record = client.run(seconds=args.seconds, timeline=timeline,
+                            stop_when=lambda c: quit_.is_set())
+    except ClientError as exc:
+        print(f"vita-e client: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        client.close()
+        record = client.record
+    finally:
+        robot.close()
+    out = record.write(Path(args.out) / "client_record.json")
+    print(f"vita-e client: {record.ticks} ticks, {record.chunks} chunks, {len(record.halts)} "
+          f"stops, {len(record.watchdog)} watchdog trips; record: {out}")
+    return 0
+
+
+def _stdin(client, quit_: threading.Event) -> None:  # noqa: ANN001 - RobotClient
+    """Lines from stdin; ``quit`` ends the run (end of input does not: --seconds or ^C)."""
+    for line in sys.stdin:
+        text = line.strip()
+        if text == "quit":
+            quit_.set()
+            return
+        if text == "estop":
+            client.press_estop()
+        elif text == "reset":
+            client.reset_estop()
+        elif text:
+            client.say(text)
+
+
+def cmd_protocol_schema(args: argparse.Namespace) -> int:
+    from vita_e.server.messages import json_schema
+
+    print(json.dumps(json_schema(), indent=1, sort_keys=True))
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("serve", help="host the dual-model runtime for a robot client "
+                       "(websocket + msgpack; also an openpi policy endpoint)")
+    p.add_argument("--host", default="127.0.0.1", help="bind address (default: loopback only)")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--api-key", default=None,
+                   help="require 'Authorization: Api-Key KEY' (or set VITA_E_API_KEY)")
+    p.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
+    p.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
+    p.add_argument("--spec", default=None, help="interaction spec YAML (default: shipped)")
+    p.add_argument("--max-message-bytes", type=int, default=4 * 2**20)
+    p.add_argument("--rate-limit", type=int, default=200, help="frames/s per connection")
+    p.add_argument("--observation-hz", type=int, default=20,
+                   help="rate the robot client streams observations at")
+    p.add_argument("--watchdog-ticks", type=int, default=5)
+    p.add_argument("--audio", action="store_true", help="render speech with espeak-ng")
+    p.add_argument("--out", default="runs/serve", help="session traces and records")
+    p.set_defaults(func=cmd_serve)
+
+    c = sub.add_parser("client", help="a 20 Hz robot client for a VITA-E server")
+    c.add_argument("--robot", default="mujoco")
+    c.add_argument("--server", default="ws://127.0.0.1:8000")
+    c.add_argument("--api-key", default=None)
+    c.add_argument("--timeline", default=None,
+                   help="a scenario file (spec/scenarios/*.yaml): its scene and timeline "
+                        "(default: the three-object scene, utterances from stdin)")
+    c.add_argument("--seed", type=int, default=0, help="scene seed (added to a scenario's)")
+    c.add_argument("--seconds", type=float, default=None, help="stop after this long")
+    c.add_argument("--out", default="runs/client")
+    c.set_defaults(func=cmd_client)
+
+    pr = sub.add_parser("protocol", help="the wire protocol")
+    prs = pr.add_subparsers(dest="protocol_command", required=True)
+    s = prs.add_parser("schema", help="print the JSON Schema of every message")
+    s.set_defaults(func=cmd_protocol_schema)

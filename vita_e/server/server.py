@@ -1,0 +1,391 @@
+"""The VITA-E server: the dual-model runtime behind a websocket, msgpack frames.
+
+Policy for several clients: one *robot* client at a time (a second is refused with
+an error and the close code 1013, try again later); any number of *observers*
+(``hello`` with role ``observer``) receive every server message but may send
+nothing else; any number of openpi clients use the plain policy, one request at a
+time. The server answers ``GET /healthz`` and, when it has an API key, refuses a
+handshake without ``Authorization: Api-Key <key>`` (openpi's header) with HTTP 401.
+
+A frame that is not a valid message gets an ``error`` reply and is dropped; so is a
+frame over the per-connection rate limit. A connection that keeps sending bad or
+excess frames is closed (1008). A frame over the size limit closes the connection
+(1009, websockets does that). None of it touches other connections.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import hmac
+import http
+import logging
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from pydantic import BaseModel
+from websockets.asyncio.server import ServerConnection, serve
+from websockets.exceptions import ConnectionClosed
+
+from vita_e.fsm.spec import Spec
+from vita_e.robot.embodiment import EmbodimentSpec
+from vita_e.runtime import ModelInstance, RuntimeConfig
+from vita_e.server import messages as m
+from vita_e.server.plain_policy import PlainPolicy, PolicyError
+from vita_e.server.rate_limit import TokenBucket
+from vita_e.server.session import RobotSession, SessionConfig
+from vita_e.server.wire import ProtocolError, decode, encode
+
+log = logging.getLogger("vita_e.server")
+
+
+@dataclass(frozen=True)
+class ServerConfig:
+    host: str = "127.0.0.1"
+    port: int = 8000
+    api_key: str | None = None
+    max_message_bytes: int = 4 * 2**20
+    rate_limit_per_s: float = 200.0  # frames per second per connection, sustained
+    rate_burst: int = 400
+    max_bad_frames: int = 50  # bad or excess frames before the connection is closed
+    observation_hz: float = 20.0
+    watchdog_ticks: int = 5
+    out_dir: Path | None = None
+    audio: bool = False
+    image_shape: tuple[int, int, int] = (224, 224, 3)
+    cameras: tuple[str, ...] = ("front",)  # the controller reads "front"
+    max_connections: int = 64
+    first_observation_s: float = 10.0  # a robot must send an image observation within this
+    ping_s: float = 1.0  # websocket pings: a half-open connection is closed within ~3 s
+
+
+class _Conn:
+    """One connection's outbox: frames put from any thread, sent in order by one task."""
+
+    def __init__(self, ws: ServerConnection, loop: asyncio.AbstractEventLoop,
+                 config: ServerConfig) -> None:
+        self.ws = ws
+        self.loop = loop
+        self.queue: asyncio.Queue[bytes | str | None] = asyncio.Queue()
+        self.limit = 0  # frames waiting before new ones are dropped (0: never; observers 256)
+        self.bucket = TokenBucket(config.rate_limit_per_s, config.rate_burst)
+        self.bad = 0
+        self.codes: set[str] = set()  # error codes already replied
+        self.sender = loop.create_task(self._send_loop())
+
+    def put(self, frame: bytes | str | None) -> None:
+        """Thread-safe; a slow observer loses frames, the robot never does (unbounded)."""
+        def _put() -> None:
+            if frame is None or not self.limit or self.queue.qsize() < self.limit:
+                self.queue.put_nowait(frame)
+        with contextlib.suppress(RuntimeError):  # a closed loop: the server is shutting down
+            self.loop.call_soon_threadsafe(_put)
+
+    def send(self, msg: BaseModel) -> None:
+        self.put(encode(m.to_wire(msg)))
+
+    async def _send_loop(self) -> None:
+        while True:
+            frame = await self.queue.get()
+            if frame is None:
+                return
+            try:
+                await self.ws.send(frame)
+            except ConnectionClosed:
+                return
+
+    async def close(self) -> None:
+        self.put(None)  # after the frames already put (same FIFO of callbacks)
+        try:
+            await asyncio.wait_for(self.sender, 1.0)
+        except (TimeoutError, asyncio.CancelledError):
+            self.sender.cancel()
+
+
+@dataclass
+class ServerStats:
+    connections: int = 0
+    refused_robots: int = 0
+    bad_frames: int = 0
+    rate_limited: int = 0
+    sessions: list[dict[str, Any]] = field(default_factory=list)
+
+
+class VitaServer:
+    """Hosts the runtime for one robot client at a time, and the plain openpi policy."""
+
+    def __init__(self, models: Sequence[ModelInstance], spec: Spec, embodiment: EmbodimentSpec,
+                 policy: PlainPolicy | None = None, config: ServerConfig | None = None,
+                 runtime_config: RuntimeConfig | None = None) -> None:
+        self.models = tuple(models)
+        self.spec = spec
+        self.embodiment = embodiment
+        self.policy = policy
+        self.config = config or ServerConfig()
+        self.runtime_config = runtime_config or RuntimeConfig(clock="real")
+        self.session: RobotSession | None = None
+        self._session_conn: _Conn | None = None
+        self._observers: set[_Conn] = set()
+        self._sessions = 0
+        self._open = 0
+        self.stats = ServerStats()
+        self.port: int | None = None
+        self._stop: asyncio.Event | None = None
+        self._loop: asyncio.AbstractEventLoop | None = None
+        chunk = getattr(self.models[0].expert, "chunk_size", 16)
+        self.metadata = m.Metadata(
+            spec_version=spec.spec_version, embodiment=embodiment.name,
+            action_dim=len(embodiment.joint_names) + 1, state_dim=len(embodiment.joint_names) + 1,
+            chunk_size=chunk, control_hz=spec.timing.control_hz,
+            observation_hz=self.config.observation_hz, image_shape=list(self.config.image_shape),
+            cameras=list(self.config.cameras), watchdog_ticks=self.config.watchdog_ticks,
+            max_message_bytes=self.config.max_message_bytes,
+            rate_limit_per_s=self.config.rate_limit_per_s)
+        self._metadata_frame = encode(m.to_wire(self.metadata))
+
+    # ---- HTTP side: /healthz and the API key ------------------------------------------
+    def _process_request(self, connection: ServerConnection, request: Any) -> Any:
+        if request.path == "/healthz":
+            return connection.respond(http.HTTPStatus.OK, "OK\n")
+        key = self.config.api_key
+        if key:
+            given = request.headers.get("Authorization", "")
+            if not hmac.compare_digest(given.encode(), f"Api-Key {key}".encode()):
+                return connection.respond(http.HTTPStatus.UNAUTHORIZED,
+                                          "missing or wrong API key\n")
+        return None
+
+    # ---- one connection --------------------------------------------------------------
+    async def _handler(self, ws: ServerConnection) -> None:
+        loop = asyncio.get_running_loop()
+        self.stats.connections += 1
+        if self._open >= self.config.max_connections:
+            await ws.close(1013, f"server full ({self.config.max_connections} connections)")
+            return
+        self._open += 1
+        conn = _Conn(ws, loop, self.config)
+        conn.put(self._metadata_frame)
+        role: str | None = None
+        why = "closed by the client"
+        try:
+            async for frame in ws:
+                if not conn.bucket.take():
+                    self.stats.rate_limited += 1
+                    if await self._bad(conn, "rate_limited", "over the rate limit of "
+                                       f"{self.config.rate_limit_per_s:g} frames/s; frame dropped"):
+                        why = "closed: rate limit"
+                        break
+                    continue
+                try:
+                    msg = m.parse_client(decode(frame))
+                except ProtocolError as exc:
+                    self.stats.bad_frames += 1
+                    if await self._bad(conn, exc.code, str(exc)):
+                        why = "closed: too many bad frames"
+                        break
+                    continue
+                if isinstance(msg, m.OpenpiRequest):
+                    await self._openpi(conn, msg)
+                elif isinstance(msg, m.Hello):
+                    if role is not None:
+                        conn.send(m.ErrorMsg(code="hello_again", message=f"already {role}"))
+                    elif msg.role == "observer":
+                        role = "observer"
+                        conn.limit = 256
+                        self._observers.add(conn)
+                    elif self._session_conn is not None:  # a live robot connection
+                        self.stats.refused_robots += 1
+                        conn.send(m.ErrorMsg(code="robot_attached", message=(
+                            "a robot client is already attached; one at a time "
+                            "(connect as an observer to watch)")))
+                        await conn.close()
+                        await ws.close(1013, "a robot client is already attached")
+                        return
+                    else:
+                        self._session_conn = conn  # claimed: a later robot is refused
+                        prev = self.session  # a dropped robot's session may still wind down
+                        if prev is not None and not prev.ended.is_set() and not \
+                                await asyncio.to_thread(prev.ended.wait, 5.0):
+                            self._session_conn = None  # never two runtimes on one set of models
+                            conn.send(m.ErrorMsg(code="robot_attached", message=(
+                                "the previous robot session has not ended yet; try again")))
+                            await conn.close()
+                            await ws.close(1013, "previous session still ending")
+                            return
+                        role = "robot"
+                        self._attach_robot(conn)
+                elif role != "robot":
+                    if await self._bad(conn, "not_robot", f"{msg.kind}: only the robot client "  # type: ignore[attr-defined]
+                                       "sends this (say hello with role 'robot' first)"):
+                        break
+                else:
+                    self._to_session(conn, msg)
+        except ConnectionClosed as exc:
+            why = f"connection dropped ({exc.rcvd.code if exc.rcvd else 'no close frame'})"
+        finally:
+            self._open -= 1
+            self._observers.discard(conn)
+            if role == "robot" and self._session_conn is conn and self.session is not None:
+                self.session.lost(why)
+                self._session_conn = None
+            await conn.close()
+
+    async def _bad(self, conn: _Conn, code: str, message: str) -> bool:
+        """Reply with an error; True when the connection has had enough and is closed."""
+        conn.bad += 1
+        # a flood does not get a flood of replies: the first few, and each new kind of error
+        if conn.bad <= 10 or code not in conn.codes or conn.bad % 100 == 0:
+            conn.codes.add(code)
+            conn.send(m.ErrorMsg(code=code, message=message))
+        if conn.bad > self.config.max_bad_frames:
+            await conn.close()
+            await conn.ws.close(1008, f"too many bad frames ({code})")
+            return True
+        return False
+
+    def _attach_robot(self, conn: _Conn) -> None:
+        assert self._loop is not None
+        loop = self._loop
+        self._sessions += 1
+        self._session_conn = conn
+        observers = self._observers
+
+        def send(msg: BaseModel) -> None:
+            frame = encode(m.to_wire(msg))
+            conn.put(frame)
+            for o in list(observers):
+                o.put(frame)
+
+        self.session = RobotSession(
+            self._sessions, self.models, self.spec, self.embodiment, send,
+            SessionConfig(watchdog_ticks=self.config.watchdog_ticks, out_dir=self.config.out_dir,
+                          audio=self.config.audio,
+                          first_observation_s=self.config.first_observation_s),
+            self.runtime_config,
+            on_end=lambda why: loop.call_soon_threadsafe(self._session_over, conn, why))
+
+    def _session_over(self, conn: _Conn, why: str) -> None:
+        """The session's thread has ended (a failure, no observation, or the drop): close
+        the robot's connection so that its watchdog stops it and it can reconnect."""
+        if self._session_conn is conn:
+            conn.send(m.ErrorMsg(code="session_ended", message=why))
+            asyncio.ensure_future(conn.ws.close(1011, f"session ended: {why}"[:120]))
+
+    def _to_session(self, conn: _Conn, msg: BaseModel) -> None:
+        s = self.session
+        if s is None or s.ended.is_set():
+            conn.send(m.ErrorMsg(code="session_ended", message=s.error or "session ended"
+                                 if s else "no session"))
+            return
+        if isinstance(msg, m.ObservationMsg):
+            why = self._bad_observation(msg)
+            if why:
+                conn.send(m.ErrorMsg(code="invalid", message=f"observation: {why}"))
+                return
+            s.observation(msg)
+        elif isinstance(msg, m.Report):
+            s.report(msg)
+        elif isinstance(msg, m.UtteranceMsg):
+            if not msg.text.strip():
+                conn.send(m.ErrorMsg(code="no_text", message=(
+                    f"utterance {msg.id!r}: no text (there is no ASR front end yet; audio "
+                    "frames are accepted alongside text only)")))
+            else:
+                s.post("say", (msg.text, msg.id))
+        elif isinstance(msg, m.EStopMsg):
+            s.post("estop" if msg.action == "press" else "estop_reset")
+
+    def _bad_observation(self, msg: m.ObservationMsg) -> str:
+        """Shapes and cameras as the metadata says (else the runtime could not use it)."""
+        dof = len(self.embodiment.joint_names)
+        for name, a, n in (("state", msg.state, dof + 1), ("velocity", msg.velocity, dof)):
+            if a.shape != (n,) or a.dtype.kind != "f" or not np.all(np.isfinite(a)):
+                return f"{name} must be {n} finite floats, got {a.dtype} {list(a.shape)}"
+        for cam, img in msg.images.items():
+            if cam not in self.config.cameras:
+                return f"unknown camera {cam[:40]!r}; cameras: {', '.join(self.config.cameras)}"
+            if img.dtype != np.uint8 or img.ndim != 3 or img.shape[2] != 3:
+                return f"image {cam!r} must be HxWx3 uint8, got {img.dtype} {list(img.shape)}"
+        if msg.images and "front" not in msg.images:
+            return "the images must include 'front' (the camera the controller reads)"
+        return ""
+
+    async def _openpi(self, conn: _Conn, req: m.OpenpiRequest) -> None:
+        """openpi's protocol: a dict in, ``{"actions": (chunk, D)}`` out; an error is a text
+        frame (openpi's client raises it)."""
+        if self.policy is None:
+            conn.put("this server has no plain policy loaded")
+            return
+        t0 = time.perf_counter()
+        try:
+            out = await asyncio.to_thread(self.policy.infer, req.image, req.state, req.prompt)
+        except PolicyError as exc:
+            conn.put(f"policy error: {exc}")
+            return
+        except Exception as exc:  # noqa: BLE001 - a model failure is an error reply
+            log.exception("plain policy failed")
+            conn.put(f"policy error: {type(exc).__name__}: {exc}")
+            return
+        out["server_timing"] = {"infer_ms": (time.perf_counter() - t0) * 1000.0}  # type: ignore[assignment]
+        conn.put(encode(out))
+
+    # ---- running -----------------------------------------------------------------------
+    async def serve(self, ready: threading.Event | None = None) -> None:
+        self._loop = asyncio.get_running_loop()
+        self._stop = asyncio.Event()
+        async with serve(self._handler, self.config.host, self.config.port,
+                         process_request=self._process_request, compression=None,
+                         max_size=self.config.max_message_bytes, max_queue=64,
+                         ping_interval=self.config.ping_s, ping_timeout=2 * self.config.ping_s,
+                         close_timeout=2.0) as server:
+            sock = next(iter(server.sockets))
+            self.port = sock.getsockname()[1]
+            log.info("serving on ws://%s:%d", self.config.host, self.port)
+            if ready is not None:
+                ready.set()
+            await self._stop.wait()
+            s = self.session
+            if s is not None and self._session_conn is not None:
+                self._session_conn.send(m.HaltMsg(category=1, reason="server shutting down"))
+                await asyncio.sleep(0.1)
+            server.close()
+        if self.session is not None:
+            self.session.lost("server shut down")
+            self.session.join(3.0)
+
+    def shutdown(self) -> None:
+        """Thread-safe: stop serving (the robot is told to stop first)."""
+        if self._loop is not None and self._stop is not None:
+            self._loop.call_soon_threadsafe(self._stop.set)
+
+
+class ServerThread:
+    """The server on a background thread (tests, benchmarks, embedding)."""
+
+    def __init__(self, server: VitaServer) -> None:
+        self.server = server
+        self._ready = threading.Event()
+        self._thread = threading.Thread(target=lambda: asyncio.run(server.serve(self._ready)),
+                                        name="vita-e-server", daemon=True)
+
+    def __enter__(self) -> ServerThread:
+        self._thread.start()
+        if not self._ready.wait(10.0):
+            raise RuntimeError("the server did not start within 10 s")
+        return self
+
+    @property
+    def url(self) -> str:
+        return f"ws://{self.server.config.host}:{self.server.port}"
+
+    def __exit__(self, *exc: object) -> None:
+        self.server.shutdown()
+        self._thread.join(10.0)
+
+
+__all__ = ["VitaServer", "ServerConfig", "ServerThread"]

@@ -1,0 +1,93 @@
+"""Frames on the wire: msgpack maps, numpy arrays encoded as openpi encodes them.
+
+An array is the map ``{"__ndarray__": True, "data": <bytes>, "dtype": "<f4", "shape": [..]}``
+(openpi's ``msgpack_numpy``; keys are msgpack bin on encode, bin or str accepted on
+decode). Never pickle: only plain numeric dtypes decode, and a frame that does not
+decode raises :class:`ProtocolError` -- one type, whatever was wrong with the bytes.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import msgpack
+import numpy as np
+
+# numeric kinds only: no object ("O"), void ("V") or complex ("c") arrays, as openpi
+_DTYPES = frozenset(
+    np.dtype(f"{order}{kind}{size}").str
+    for order in "<>|"
+    for kind, sizes in (("f", (2, 4, 8)), ("i", (1, 2, 4, 8)), ("u", (1, 2, 4, 8)), ("b", (1,)))
+    for size in sizes
+)
+MAX_ARRAY_DIMS = 8
+
+
+class ProtocolError(ValueError):
+    """A frame that is not a valid message; ``code`` is the error reply's code."""
+
+    def __init__(self, code: str, message: str) -> None:
+        super().__init__(message if len(message) <= 400 else message[:400] + " ...")
+        self.code = code
+
+
+def _pack_default(obj: Any) -> Any:
+    if isinstance(obj, np.ndarray):
+        if obj.dtype.str not in _DTYPES:
+            raise TypeError(f"array dtype {obj.dtype} cannot go on the wire")
+        return {b"__ndarray__": True, b"data": np.ascontiguousarray(obj).tobytes(),
+                b"dtype": obj.dtype.str, b"shape": list(obj.shape)}
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if isinstance(obj, tuple):
+        return list(obj)
+    raise TypeError(f"cannot encode {type(obj).__name__}")
+
+
+def encode(obj: Any) -> bytes:
+    """A msgpack frame (arrays as openpi encodes them)."""
+    return msgpack.packb(obj, default=_pack_default, use_bin_type=True)
+
+
+def _get(obj: dict, key: str) -> Any:
+    return obj[key] if key in obj else obj.get(key.encode())
+
+
+def _array_hook(obj: dict) -> Any:
+    if "__ndarray__" not in obj and b"__ndarray__" not in obj:
+        if "__npgeneric__" in obj or b"__npgeneric__" in obj:
+            raise ProtocolError("bad_array", "numpy scalars are not accepted; send an array")
+        return obj
+    data, dtype, shape = _get(obj, "data"), _get(obj, "dtype"), _get(obj, "shape")
+    if isinstance(dtype, bytes):
+        dtype = dtype.decode("ascii", "replace")
+    if not isinstance(data, bytes):
+        raise ProtocolError("bad_array", "array 'data' must be bytes")
+    if not isinstance(dtype, str) or dtype not in _DTYPES:
+        raise ProtocolError("bad_array", f"array dtype {dtype!r} is not a plain numeric dtype")
+    if (not isinstance(shape, list | tuple) or len(shape) > MAX_ARRAY_DIMS
+            or not all(isinstance(n, int) and not isinstance(n, bool) and n >= 0 for n in shape)):
+        raise ProtocolError("bad_array", f"array shape {shape!r} must be a list of sizes >= 0")
+    dt = np.dtype(dtype)
+    count = int(np.prod(shape, dtype=np.int64)) if shape else 1
+    if count * dt.itemsize != len(data):
+        raise ProtocolError("bad_array", f"array of shape {list(shape)} and dtype {dtype} needs "
+                            f"{count * dt.itemsize} bytes, got {len(data)}")
+    return np.frombuffer(data, dtype=dt).reshape(shape)
+
+
+def decode(frame: bytes | str) -> Any:
+    """The object in a frame; :class:`ProtocolError` if it is not msgpack we accept."""
+    if isinstance(frame, str):
+        raise ProtocolError("text_frame", "frames are binary msgpack, not text")
+    try:
+        return msgpack.unpackb(frame, object_hook=_array_hook, raw=False,
+                               strict_map_key=False)
+    except ProtocolError:
+        raise
+    except (ValueError, TypeError, msgpack.UnpackException, RecursionError) as exc:
+        raise ProtocolError("malformed", f"not a msgpack frame: {type(exc).__name__}: {exc}"
+                            ) from None
+
+
+__all__ = ["encode", "decode", "ProtocolError"]
