@@ -72,7 +72,6 @@ class RemoteLink:
         self._items: list[m.ReportItem] = []
         self._last: m.Report | None = None
         self._moved = False
-        self._retraction: int | None = None
         self.successes: list[tuple[int, float]] = []  # (epoch, client timestamp)
         self._plan = _Plan()
 
@@ -103,7 +102,6 @@ class RemoteLink:
         return True
 
     def retract(self, retraction: int) -> bool:
-        self._retraction = retraction
         self._send(m.RetractMsg(retraction=retraction))
         return True
 

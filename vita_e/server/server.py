@@ -23,7 +23,7 @@ import logging
 import threading
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -99,6 +99,12 @@ class _Conn:
             except ConnectionClosed:
                 return
 
+    async def refuse(self, code: str, message: str, close_code: int, reason: str) -> None:
+        """An error reply, flushed, then the websocket closed with ``close_code``."""
+        self.send(m.ErrorMsg(code=code, message=message))
+        await self.close()
+        await self.ws.close(close_code, reason)
+
     async def close(self) -> None:
         self.put(None)  # after the frames already put (same FIFO of callbacks)
         try:
@@ -113,7 +119,6 @@ class ServerStats:
     refused_robots: int = 0
     bad_frames: int = 0
     rate_limited: int = 0
-    sessions: list[dict[str, Any]] = field(default_factory=list)
 
 
 class VitaServer:
@@ -200,11 +205,9 @@ class VitaServer:
                         self._observers.add(conn)
                     elif self._session_conn is not None:  # a live robot connection
                         self.stats.refused_robots += 1
-                        conn.send(m.ErrorMsg(code="robot_attached", message=(
-                            "a robot client is already attached; one at a time "
-                            "(connect as an observer to watch)")))
-                        await conn.close()
-                        await ws.close(1013, "a robot client is already attached")
+                        await conn.refuse("robot_attached", "a robot client is already attached;"
+                                          " one at a time (connect as an observer to watch)",
+                                          1013, "a robot client is already attached")
                         return
                     else:
                         self._session_conn = conn  # claimed: a later robot is refused
@@ -212,10 +215,9 @@ class VitaServer:
                         if prev is not None and not prev.ended.is_set() and not \
                                 await asyncio.to_thread(prev.ended.wait, 5.0):
                             self._session_conn = None  # never two runtimes on one set of models
-                            conn.send(m.ErrorMsg(code="robot_attached", message=(
-                                "the previous robot session has not ended yet; try again")))
-                            await conn.close()
-                            await ws.close(1013, "previous session still ending")
+                            await conn.refuse("robot_attached", "the previous robot session "
+                                              "has not ended yet; try again", 1013,
+                                              "previous session still ending")
                             return
                         role = "robot"
                         self._attach_robot(conn)
