@@ -82,8 +82,10 @@ class RobotDriver:
         self.stop_walls: deque[tuple[float, int]] = deque(maxlen=200)  # (perf_counter, category)
 
     # ---- commands from the core ------------------------------------------------
-    def start_task(self, instruction: str) -> None:
-        """A new action loop: release a latched stop (never moves by itself), new stack."""
+    def start_task(self, instruction: str, model: str | None = None,
+                   epoch: int | None = None) -> None:
+        """A new action loop: release a latched stop (never moves by itself), new stack.
+        (``model``/``epoch`` name the loop; a local robot does not need them.)"""
         self.robot.resume()
         self.robot.begin_task(instruction)
 

@@ -88,7 +88,10 @@ class RobotLink(Protocol):
         """The chunk being executed (None: the robot has no plan)."""
         ...
 
-    def start_task(self, instruction: str) -> None: ...
+    def start_task(self, instruction: str, model: str | None = None,
+                   epoch: int | None = None) -> None:
+        """A new action loop ``(model, epoch)``; only its chunks may run from now on."""
+        ...
 
     def execute(self, model: str, epoch: int, index: int, actions: np.ndarray,
                 obs_tick: int) -> None:
@@ -319,7 +322,7 @@ class Runtime:
         elif isinstance(c, ev.StartActionLoop):
             self._loops[(c.model, c.epoch)] = c.instruction
             self.record.loops[c.epoch] = (c.model, c.instruction, now)
-            self.driver.start_task(c.instruction)
+            self.driver.start_task(c.instruction, c.model, c.epoch)
             self._start_judging(c.epoch, c.instruction)
         elif isinstance(c, ev.RequestChunk):
             instruction = self._loops.get((c.model, c.epoch))

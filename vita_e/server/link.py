@@ -88,9 +88,10 @@ class RemoteLink:
         last = self._last
         return self._plan if last is not None and last.executing else None
 
-    def start_task(self, instruction: str) -> None:
-        # the epoch and model go out with the StartActionLoop hook (see session)
-        pass
+    def start_task(self, instruction: str, model: str | None = None,
+                   epoch: int | None = None) -> None:
+        assert model is not None and epoch is not None, "a remote loop needs its model and epoch"
+        self._send(m.TaskMsg(model=model, epoch=epoch, instruction=instruction))  # type: ignore[arg-type]
 
     def execute(self, model: str, epoch: int, index: int, actions: np.ndarray,
                 obs_tick: int) -> None:

@@ -179,9 +179,7 @@ class RobotSession:
         self._client_silent = silent
 
     def _on_command(self, c: ev.Command, rt: Runtime) -> None:
-        if isinstance(c, ev.StartActionLoop):
-            self.send(m.TaskMsg(model=c.model, epoch=c.epoch, instruction=c.instruction))
-        elif isinstance(c, ev.Speak):
+        if isinstance(c, ev.Speak):
             self.send(m.SpeechMsg(stream=c.stream, model=c.model, turn=c.turn, text=c.text,
                                   words_per_second=rt.speech.rate))
             if self.config.audio:
