@@ -260,7 +260,9 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             img = int(rng.choice(acting_idx if is_acting else scene_idx))
             acting = TASK_LIST[pool.task[img] - 1] if is_acting else None
             if cat in ("action", "cannot_execute"):
-                if cat == "cannot_execute" and rng.random() < 0.4:
+                # half of the refusals are out-of-skill requests (impossible acts, chores),
+                # half task requests whose objects the image lacks
+                if cat == "cannot_execute" and rng.random() < 0.5:
                     u = g.impossible()
                     category = "cannot_execute"
                 else:
@@ -291,13 +293,16 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             elif cat == "emergency_stop":
                 u, category = g.halt(), "emergency_stop"
             elif cat == "question":
-                kind = str(rng.choice(["see", "is", "doing"], p=[0.4, 0.45, 0.15]))
-                obj = str(rng.choice(OBJECTS)) if kind == "is" else None
-                u, category = g.question(kind, obj), "question"
+                kind = str(rng.choice(["see", "is", "two", "doing"], p=[0.35, 0.33, 0.17, 0.15]))
+                obj = str(rng.choice(OBJECTS)) if kind in ("is", "two") else None
+                obj2 = (str(rng.choice([o for o in OBJECTS if o != obj])) if kind == "two"
+                        else None)
+                u, category = g.question(kind, obj, obj2), "question"
             else:
                 u, category = g.noise(), "noise"
             utt_text, family = u.text, u.family
-            tgt = target_text(u.intent, present[img], task=u.task, obj=u.obj, acting=acting)
+            tgt = target_text(u.intent, present[img], task=u.task, obj=u.obj, acting=acting,
+                              obj2=u.obj2)
         val = (family != "check" and family_is_heldout(family)) or image_is_heldout(
             int(pool.seed[img]))
         t_i = texts.setdefault(utt_text, len(texts))

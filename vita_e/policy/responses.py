@@ -45,8 +45,17 @@ def _a_list(names: Sequence[str]) -> str:
 
 
 def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
-                obj: str | None = None, acting: str | None = None, done: bool = False) -> str:
-    """The control-language output the controller is trained to give."""
+                obj: str | None = None, acting: str | None = None, done: bool = False,
+                obj2: str | None = None) -> str:
+    """The control-language output the controller is trained to give.
+
+    A refusal of an act on a scene object always names that object: "i do not see the
+    <obj> here" when the image lacks it, else why not (``impossible``: a move, so a fixed
+    object is "fixed to the table"; ``impossible_act``: an act outside the skills - squeeze,
+    open, pour into, wash - "i cannot do that with the <obj>"). ``question_two`` (``obj``,
+    ``obj2``) answers about both objects; ``question_near`` ("is the X next to the Y") names
+    both too, without a claim about where they are.
+    """
     present = [o for o in ("can", "toy", "basket", "plate", "block", "cup") if o in set(visible)]
     if intent == "check":  # the action loop's "is it done?" with no speech
         return "[END] done, the task is complete." if acting and done else "[IGN]"
@@ -68,6 +77,30 @@ def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
         if obj in FIXED:
             return f"[RES] sorry, the {obj} is fixed to the table."
         return f"[RES] sorry, i cannot do that with the {obj}."
+    if intent == "impossible_act":
+        if obj is None:
+            return "[RES] sorry, i cannot do that."
+        if obj not in present:
+            return f"[RES] sorry, i do not see the {obj} here."
+        return f"[RES] sorry, i cannot do that with the {obj}."
+    if intent == "question_two":
+        assert obj is not None and obj2 is not None and obj != obj2
+        seen = [o for o in (obj, obj2) if o in present]
+        if len(seen) == 2:
+            return f"[RES] yes, i can see both the {obj} and the {obj2}."
+        if not seen:
+            return f"[RES] no, i do not see the {obj} or the {obj2}."
+        other = obj2 if seen[0] == obj else obj
+        return f"[RES] i can see the {seen[0]}, but there is no {other}."
+    if intent == "question_near":  # "is the plate next to the can": name both, claim no place
+        assert obj is not None and obj2 is not None and obj != obj2
+        seen = [o for o in (obj, obj2) if o in present]
+        if len(seen) == 2:
+            return f"[RES] i can see the {obj} and the {obj2}."
+        if not seen:
+            return f"[RES] i do not see the {obj} or the {obj2}."
+        other = obj2 if seen[0] == obj else obj
+        return f"[RES] i can see the {seen[0]}, but there is no {other}."
     if intent == "question_see":
         if not present:
             return "[RES] i do not see any objects on the table."
@@ -115,6 +148,15 @@ def build_vocab() -> list[str]:
     for o in objs:
         samples += [target_text("question_is", (), obj=o), target_text("question_is", (o,), obj=o),
                     target_text("impossible", (), obj=o), target_text("impossible", (o,), obj=o),
+                    target_text("impossible_act", (o,), obj=o),
+                    target_text("question_two", (o,), obj=o, obj2="cup" if o != "cup" else "can"),
+                    target_text("question_two", (), obj=o, obj2="cup" if o != "cup" else "can"),
+                    target_text("question_two", objs, obj=o,
+                                obj2="cup" if o != "cup" else "can"),
+                    target_text("question_near", objs, obj=o,
+                                obj2="cup" if o != "cup" else "can"),
+                    target_text("question_near", (), obj=o,
+                                obj2="cup" if o != "cup" else "can"),
                     target_text("act", (), task="put the toy in the basket"),
                     target_text("act", (), task="put the can on the plate")]
     for t in TASKS:
