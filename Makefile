@@ -35,9 +35,11 @@ lint: $(STAMP)
 models: $(STAMP)
 	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e robot demos --task all --episodes 300 \
 	    --image-every 8 --out data/demos --overwrite --quiet
+	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e robot demos --task all --episodes 150 --seed 300 \
+	    --image-every 8 --perturb 0.02 --workers 2 --out data/demos_dart --overwrite --quiet
 	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e data controller --demos data/demos --out data/controller
 	$(BIN)/vita-e train controller --data data/controller --run runs/controller
-	$(BIN)/vita-e train expert --demos data/demos --run runs/expert
+	$(BIN)/vita-e train expert --demos data/demos data/demos_dart --run runs/expert
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/core_events.py

@@ -8,6 +8,9 @@
 3. Latency: stop (utterance -> commanded stop) against the controller's own decision
    latency + 1 tick; the e-stop input (model-free) in ticks; the voice answer while
    acting against the idle voice answer (ratio).
+4. Garbage collection: a full collection with the two models loaded, with every object
+   tracked (the baseline) against after ``gc.freeze()`` (what the real-time runtime does
+   at start), and the longest collection pause during the real-time trials.
 
     MUJOCO_GL=egl python benchmarks/realtime_runtime.py [--trials 5] [--json]
 """
@@ -15,6 +18,7 @@
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import multiprocessing as mp
 import statistics
@@ -85,6 +89,53 @@ def overlap(n: int = 20) -> dict[str, float]:
             "process_each_s": max(per_proc), "process_speedup": serial / max(per_proc)}
 
 
+class GcPauses:
+    """Times every collection the interpreter runs (``gc.callbacks``)."""
+
+    def __init__(self) -> None:
+        self.pauses: list[tuple[int, float, float]] = []  # (generation, seconds, started at)
+        self._t0 = 0.0
+
+    def __call__(self, phase: str, info: dict) -> None:
+        if phase == "start":
+            self._t0 = time.perf_counter()
+        else:
+            self.pauses.append((int(info["generation"]), time.perf_counter() - self._t0,
+                                self._t0))
+
+    def __enter__(self) -> GcPauses:
+        gc.callbacks.append(self)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        gc.callbacks.remove(self)
+
+
+def full_collection(controller: str | None = None, expert: str | None = None,
+                    repeats: int = 5) -> dict[str, float]:
+    """A full collection with both models loaded: every object tracked vs frozen."""
+    from vita_e.scenario.runner import load_models
+
+    models = load_models(controller, expert, threads=1)  # noqa: F841 - kept alive for the timing
+
+    def timed() -> float:
+        ts = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            gc.collect()
+            ts.append(time.perf_counter() - t0)
+        return float(np.median(ts))
+
+    gc.unfreeze()
+    tracked = len(gc.get_objects())
+    unfrozen = timed()
+    gc.freeze()
+    frozen = timed()
+    gc.unfreeze()
+    return {"objects": tracked, "full_ms": unfrozen * 1e3, "frozen_ms": frozen * 1e3,
+            "ratio": unfrozen / max(frozen, 1e-9)}
+
+
 def realtime(trials: int, controller: str | None = None, expert: str | None = None
              ) -> dict[str, object]:
     from vita_e.fsm import events as ev
@@ -99,11 +150,15 @@ def realtime(trials: int, controller: str | None = None, expert: str | None = No
     lateness, duration, missed, ticks = [], [], 0, 0
     stop, ctrl_decision, estop_ticks, voice_idle, voice_acting = [], [], [], [], []
     successes: dict[str, list[bool]] = {}
+    pauses = GcPauses().__enter__()
+    windows: list[tuple[float, float]] = []  # each trial's run (model set-up excluded)
     try:
         for name in names:
             scn = load_scenario(scn_dir / name)
             for seed in range(trials):
+                t_run = time.perf_counter()
                 r = session.run(scn, seed, picture=False)
+                windows.append((t_run, time.perf_counter()))
                 rec = r.record
                 successes.setdefault(scn.name, []).append(r.success)
                 period = rec.period
@@ -132,8 +187,11 @@ def realtime(trials: int, controller: str | None = None, expert: str | None = No
                         acting = any(t <= inp.t for _, _, t in rec.loops.values())
                         (voice_acting if acting else voice_idle).append(started - inp.t)
     finally:
+        pauses.__exit__()
         session.close()
     lat = np.asarray(lateness)
+    inside = [p for p in pauses.pauses if any(a <= p[2] <= b for a, b in windows)]
+    longest = max(inside, key=lambda p: p[1], default=(0, 0.0, 0.0))
     return {
         "ticks": ticks, "missed_deadlines": missed,
         "lateness_ms": {"p50": float(np.percentile(lat, 50) * 1e3),
@@ -148,6 +206,8 @@ def realtime(trials: int, controller: str | None = None, expert: str | None = No
         "voice_ratio": (statistics.median(voice_acting) / statistics.median(voice_idle)
                         if voice_idle and voice_acting else None),
         "success": {k: f"{sum(v)}/{len(v)}" for k, v in successes.items()},
+        "gc": {"collections": len(inside), "longest_ms": longest[1] * 1e3,
+               "longest_generation": longest[0]},
     }
 
 
@@ -160,15 +220,19 @@ def main() -> None:
     ap.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     args = ap.parse_args()
     ov = overlap(args.calls)
+    full = full_collection(args.controller, args.expert)
     rt = realtime(args.trials, args.controller, args.expert)
     if args.json:
-        print(json.dumps({"overlap": ov, "realtime": rt}))
+        print(json.dumps({"overlap": ov, "gc_full_collection": full, "realtime": rt}))
         return
     med = statistics.median
     print(f"workers ({args.calls} controller calls per model, torch 1 thread each)")
     print(f"  back to back {ov['serial_s']:.2f} s | two threads {ov['threads_s']:.2f} s "
           f"(speed-up {ov['threads_speedup']:.2f}x) | two processes {ov['process_each_s']:.2f} s "
           f"(speed-up {ov['process_speedup']:.2f}x)")
+    print(f"full garbage collection, models loaded ({full['objects']:,} objects): "
+          f"{full['full_ms']:.1f} ms all tracked | {full['frozen_ms']:.2f} ms after gc.freeze() "
+          f"(the baseline walks them all; frozen, only new objects)")
     print(f"real-time loop over {rt['ticks']} ticks ({args.trials} trials x 4 scenarios)")
     print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}")
     lm = rt["lateness_ms"]
@@ -184,6 +248,9 @@ def main() -> None:
     if rt["voice_ratio"] is not None:
         print(f"  voice answer idle median {med(rt['voice_idle_s']) * 1e3:.0f} ms, while acting "
               f"{med(rt['voice_acting_s']) * 1e3:.0f} ms: ratio {rt['voice_ratio']:.2f}x")
+    g = rt["gc"]
+    print(f"  garbage collections while the trials ran: {g['collections']}, longest "
+          f"{g['longest_ms']:.1f} ms (generation {g['longest_generation']})")
     print(f"  scenario successes: {rt['success']}")
 
 

@@ -361,3 +361,16 @@ def test_fourth_round_families_split_between_train_and_val() -> None:
                    "noise_errand", "noise_selfchore", "noise_aboutrobot"):
         assert any(not family_is_heldout(f) for f in NEW_NOISE if f.startswith(prefix)), prefix
     assert UtteranceGenerator(4, "train").noise() == UtteranceGenerator(4, "train").noise()
+
+
+def test_go_ahead_openers_keep_the_request_and_listening_noise_stays_noise() -> None:
+    # "okay, go on and pick up the can" (after a stop) shares "okay", "go on" with the
+    # listening noise; the request after the opener decides
+    g = UtteranceGenerator(11, "all")
+    us = [g.act(t) for t in TASKS for _ in range(150)]
+    opened = [u for u in us if any(u.text.startswith(o.strip()) for o in phrasing.RESUME)]
+    assert len(opened) > 0.05 * len(us)
+    assert all(u.intent == "act" and u.task in TASKS for u in opened)
+    assert any(u.text.startswith("okay, go on and ") for u in opened)
+    for line in phrasing.NOISE_LISTEN:
+        assert not any(v in line.split() for v in ("pick", "put", "grab", "lift"))

@@ -56,6 +56,11 @@ def test_training_makes_the_loss_fall(tmp_path: Path) -> None:
     record_demos(demos, ["pick up the can", "put the toy in the basket"], 2, image_every=8)
     data = build_controller_data(demos, tmp_path / "cdata", scenes=12, examples=400, seed=1,
                                  log=lambda _m: None)
+    # some requests said while not acting come on a mid-task frame (a robot halted there)
+    ex = np.load(data / "examples.npz")
+    pool_task = np.load(data / "images.npz")["task"]
+    idle = ex["task"] == 0
+    assert np.any(pool_task[ex["image"][idle]] > 0) and np.any(pool_task[ex["image"][idle]] == 0)
     cfg = TrainConfig(vision_steps=40, vision_batch=16, steps=60, batch=32, eval_every=1000,
                       save_every=20, warmup=5, lr=2e-3)
     ckpt = tmp_path / "c.pt"
@@ -81,9 +86,25 @@ def test_training_makes_the_loss_fall(tmp_path: Path) -> None:
     assert any(not torch.equal(old[k], new[k]) for k in old if k.startswith("decoder."))
     assert all(r["phase"] == 2 for r in map(json.loads, (tmp_path / "crun2" / "metrics.jsonl")
                                              .read_text().splitlines()))
+    # --finetune: the decoder continues from CKPT, so it starts where CKPT ended
+    train_controller(data, tmp_path / "crun3", None, small, init_from=ckpt, finetune=True,
+                     log=lambda _m: None)
+    fresh, cont = (_losses(tmp_path / r / "metrics.jsonl") for r in ("crun2", "crun3"))
+    assert cont[0] < 0.5 * fresh[0]
+    # the expert on clean + DART-perturbed demonstrations together
+    from vita_e.policy.controller import TorchController
+    from vita_e.policy.train_expert import build_expert_data
+
+    dart = tmp_path / "demos_dart"
+    record_demos(dart, ["pick up the can"], 1, seed=300, image_every=8, perturb=0.02)
+    ctrl = TorchController.load(ckpt)
+    one = build_expert_data(demos, ctrl, log=lambda _m: None)
+    both = build_expert_data([demos, dart], ctrl, log=lambda _m: None)
+    assert len(both.states) > len(one.states) and len(both.memory) > len(one.memory)
     ecfg = ExpertTrainConfig(steps=120, batch=32, eval_every=1000, save_every=1000, warmup=5,
                              lr=1e-3)
-    train_expert(demos, ckpt, tmp_path / "erun", tmp_path / "e.pt", ecfg, log=lambda _m: None)
+    train_expert([demos, dart], ckpt, tmp_path / "erun", tmp_path / "e.pt", ecfg,
+                 log=lambda _m: None)
     flow = _losses(tmp_path / "erun" / "metrics.jsonl")
     assert np.mean(flow[-3:]) < 0.8 * flow[0]  # logged every 10 steps; flow loss is noisy
 

@@ -84,3 +84,23 @@ def test_a_hung_model_is_declared_faulty_by_the_deadline_and_nothing_waits_for_i
             assert speaks and speaks[-1].model == "II"
     finally:
         hung.release.set()
+
+
+def test_a_real_time_run_takes_what_is_loaded_out_of_garbage_collection(robot) -> None:
+    import gc
+
+    gc.unfreeze()
+    loaded = [{"weights": i} for i in range(20_000)]  # stands for the loaded models
+    models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.001),
+                                 DriftExpert(delay_s=0.005)) for _ in range(2))
+    try:
+        with Runtime(models, robot, config=REAL) as rt:
+            frozen = gc.get_freeze_count()
+            rt.run_for(0.1)
+        assert frozen >= len(loaded)  # a full collection no longer walks them
+        assert not any(o is loaded for o in gc.get_objects())  # frozen: not tracked by gen 0-2
+    finally:
+        gc.unfreeze()
+    with Runtime(models, robot) as sim:  # the simulated clock leaves the collector alone
+        sim.run_for(0.1)
+    assert gc.get_freeze_count() == 0

@@ -35,10 +35,14 @@ def cmd_data_controller(args: argparse.Namespace) -> int:
 def cmd_train_controller(args: argparse.Namespace) -> int:
     from vita_e.policy.train_controller import TrainConfig, train_controller
 
+    if args.finetune and args.init_from is None:
+        raise InputError("--finetune needs --init-from CKPT (the controller to continue)")
+    if not (args.lr > 0 and args.lr < 1):
+        raise InputError(f"--lr {args.lr}: expected a learning rate in (0, 1)")
     cfg = TrainConfig(vision_steps=_positive(args.vision_steps, "--vision-steps"),
-                      steps=_positive(args.steps, "--steps"), seed=args.seed)
+                      steps=_positive(args.steps, "--steps"), seed=args.seed, lr=args.lr)
     m = train_controller(args.data, args.run, args.out, cfg, resume=args.resume,
-                         init_from=args.init_from, log=_log)
+                         init_from=args.init_from, finetune=args.finetune, log=_log)
     print(json.dumps(m) if args.json else _summary(m))
     return 0
 
@@ -123,14 +127,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--init-from", default=None, metavar="CKPT",
                    help="keep CKPT's vision encoder and task embeddings (frozen, so an expert "
                         "trained on CKPT stays valid) and train the language decoder only")
+    q.add_argument("--finetune", action="store_true",
+                   help="with --init-from: continue CKPT's decoder instead of a fresh one")
+    q.add_argument("--lr", type=float, default=1e-3, help="peak learning rate (warm-up, cosine)")
     q.add_argument("--json", action="store_true")
     q.set_defaults(func=cmd_train_controller)
     q = tsub.add_parser("expert", help="train the flow-matching action expert")
-    q.add_argument("--demos", default="data/demos")
+    q.add_argument("--demos", nargs="+", default=["data/demos"],
+                   help="demonstration dataset(s), e.g. data/demos data/demos_dart")
     q.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     q.add_argument("--run", default="runs/expert")
     q.add_argument("--out", default="vita_e/policy/checkpoints/expert.pt")
-    q.add_argument("--steps", type=int, default=8000)
+    q.add_argument("--steps", type=int, default=7500)
     q.add_argument("--max-episodes", type=int, default=None)
     q.add_argument("--seed", type=int, default=0)
     q.add_argument("--resume", action="store_true")

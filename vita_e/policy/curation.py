@@ -6,7 +6,8 @@ Two image pools:
   home, rendered at 224x224 - the robot when it is not acting;
 * **frames**: the images of the scripted expert's demonstrations, with their task,
   whether the task is visibly done (the last frames of a success) or visibly not
-  (earlier frames; the in-between is left out), and the objects' poses.
+  (earlier frames; the in-between is left out), and the objects' poses. A share of the
+  examples said while not acting use a frame too: the robot halted mid-task, arm out.
 
 Examples pair an image with an utterance from :mod:`vita_e.policy.phrasing` and the
 running task; :func:`vita_e.policy.responses.target_text` labels them from what is in
@@ -43,6 +44,7 @@ TASK_LIST = tuple(TASKS)  # index 0 = not acting, 1.. = these
 REST_Z = {"can": CAN_HALF_HEIGHT, "toy": TOY_HALF[2], "basket": 0.0, "plate": PLATE_HALF_HEIGHT,
           "block": 0.02, "cup": 0.04}
 ROUND = {"can", "plate", "cup"}  # yaw means nothing for these
+HALTED_SHARE = 0.2  # of the examples said while not acting: on a mid-task (halted) frame
 CATEGORY_WEIGHTS = {"action": 0.24, "cannot_execute": 0.14, "emergency_stop": 0.14,
                     "task_completed": 0.15, "question": 0.15, "noise": 0.18}
 DONE_MARGIN = {"pick": 10, "place": 5}  # ticks before success that already look done
@@ -257,7 +259,10 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             category = "task_completed"
         else:
             is_acting = rng.random() < 0.4
-            img = int(rng.choice(acting_idx if is_acting else scene_idx))
+            # stopped mid-task: after a [HALT] the arm is out in a demo pose but no task
+            # runs, and the next request ("okay, go on and pick up the can") comes from there
+            halted = not is_acting and rng.random() < HALTED_SHARE
+            img = int(rng.choice(acting_idx if is_acting or halted else scene_idx))
             acting = TASK_LIST[pool.task[img] - 1] if is_acting else None
             if cat in ("action", "cannot_execute"):
                 # half of the refusals are out-of-skill requests (impossible acts, chores),
@@ -272,7 +277,7 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
                     need = set(TASKS[task].required_objects)
                     want_possible = cat == "action"
                     # find an image of the same kind whose objects match the wanted outcome
-                    base = acting_idx if is_acting else scene_idx
+                    base = acting_idx if is_acting or halted else scene_idx
                     for _ in range(50):
                         if need.issubset(present[img]) == want_possible and (
                                 acting is None or acting != task):

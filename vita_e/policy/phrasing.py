@@ -45,6 +45,13 @@ POLITE_PRE = ("", "", "", "please ", "could you ", "can you ", "would you ", "wo
 POLITE_POST = ("", "", "", " please", " for me", " now", " thanks", " when you can",
                " right away", " if you can")
 FILLERS = ("", "", "", "", "uh ", "um ", "so ", "okay ", "alright ", "well ", "hmm ", "ok so ")
+# go-ahead openers before a request, often after a stop ("okay, go on and pick up the can"):
+# they share words with listening noise ("go on", "okay"), the request after them decides
+RESUME = ("okay, go on and ", "go on and ", "go on, ", "alright, carry on and ",
+          "yeah, go ahead and ", "okay, now ", "right, go on and ", "okay, you can ",
+          "now go on and ", "okay, continue and ", "ok, go on then, ", "okay, go ahead, ",
+          "alright, now you can ", "fine, go on and ", "okay, okay, ", "yes, go ahead and ",
+          "mhm, okay, now ", "right, so ", "okay, let's go, ", "all good now, ")
 SWITCH = ("forget that, ", "actually, ", "never mind, ", "change of plan, ", "instead, ",
           "no wait, ", "scratch that, ", "on second thought, ", "leave that, ",
           "forget it and ", "actually no, ")
@@ -956,7 +963,8 @@ class UtteranceGenerator:
               old_task: str | None = None) -> str:
         r = self.rng
         polite = _pick(r, POLITE_PRE) if core.split()[0] in VERB_FIRST else ""
-        text = _pick(r, FILLERS) + polite + core + _pick(r, POLITE_POST)
+        opener = _pick(r, RESUME) if r.random() < 0.1 else _pick(r, FILLERS)
+        text = opener + polite + core + _pick(r, POLITE_POST)
         u = r.random()
         if switch and old_task is not None and u < 0.3:
             text = _pick(r, SWITCH_OLD_TASK).format(oldp=_old_phrase(r, old_task)) + text

@@ -16,7 +16,9 @@ vision encoder, the task embedding and the segment embeddings - everything in th
 states the action expert reads (:func:`~vita_e.policy.controller.condition_index`) - are
 copied from CKPT and kept frozen, phase 1 is skipped, and phase 2 trains the text
 projection and the decoder from a fresh initialisation. An expert trained on CKPT's hidden
-states stays valid (they are bit for bit the same).
+states stays valid (they are bit for bit the same). ``finetune`` (``--finetune``) starts the
+text projection and the decoder from CKPT too and continues them on the new examples, so
+what CKPT already does well is kept rather than re-learnt from scratch.
 """
 
 from __future__ import annotations
@@ -255,9 +257,23 @@ def _copy_condition(net: ControllerNet, path: str | Path) -> int:
     return ck.get("metrics", {}).get("train_seconds", 0.0)
 
 
+def _copy_all(net: ControllerNet, path: str | Path) -> None:
+    """Every weight from a controller checkpoint of the same vocabulary and shapes."""
+    ck = load_checkpoint(path, kind="controller")
+    if tuple(ck["config"].get("vocab", ())) != tuple(net.cfg.vocab):
+        raise InputError(f"--finetune: {path} has another output vocabulary; "
+                         "use --init-from alone (a fresh decoder)")
+    mine = net.state_dict()
+    for k in mine:
+        if k not in ck["model"] or ck["model"][k].shape != mine[k].shape:
+            raise InputError(f"--finetune: {path}: {k} missing or of another shape")
+    net.load_state_dict(ck["model"])
+
+
 def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path | None,
                      cfg: TrainConfig = TrainConfig(), *, resume: bool = False,
-                     init_from: str | Path | None = None, log=print) -> dict[str, float]:
+                     init_from: str | Path | None = None, finetune: bool = False,
+                     log=print) -> dict[str, float]:
     """Train both phases; returns the final metrics. ``resume`` continues from
     ``run_dir/last.pt`` (same data, same config). ``init_from``: keep that checkpoint's
     vision and task/segment embeddings (frozen) and train phase 2 only (module docstring)."""
@@ -289,9 +305,12 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         log(f"resumed from {last} at step {start}")
     elif init_from is not None:
         _copy_condition(net, init_from)
+        if finetune:
+            _copy_all(net, init_from)
         start = cfg.vision_steps
         log(f"vision encoder, task and segment embeddings from {init_from} (frozen); "
-            "training the text projection and the decoder only")
+            "training the text projection and the decoder only"
+            + (f", continued from {init_from}" if finetune else ""))
     metrics_path = run_dir / "metrics.jsonl"
     if not resume:
         metrics_path.unlink(missing_ok=True)  # a fresh run starts a fresh record
@@ -379,6 +398,7 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         save_checkpoint(out, "controller", mcfg.to_dict(),
                         {k: v.clone() for k, v in net.state_dict().items()},
                         metrics=final, train_config={**cfg.__dict__,
-                                                     "init_from": str(init_from) if keep else None})
+                                                     "init_from": str(init_from) if keep else None,
+                                                     "finetune": finetune})
         log(f"wrote {out}")
     return final

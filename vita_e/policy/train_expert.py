@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,7 +29,7 @@ STATE_OFFSETS = 4  # a sample's state may be up to 3 ticks after its image
 
 @dataclass(frozen=True)
 class ExpertTrainConfig:
-    steps: int = 8000
+    steps: int = 7500
     batch: int = 128
     lr: float = 4e-4
     weight_decay: float = 1e-4
@@ -50,46 +51,52 @@ class ExpertData:
     val: np.ndarray  # (S,) bool (held-out episodes)
 
 
-def build_expert_data(demos: str | Path, controller, max_episodes: int | None = None,
-                      log=print) -> ExpertData:
+def build_expert_data(demos: str | Path | Sequence[str | Path], controller,
+                      max_episodes: int | None = None, log=print) -> ExpertData:
+    """Samples from one or more demonstration datasets (e.g. clean + DART-perturbed);
+    ``max_episodes`` caps each dataset."""
     from vita_e.policy.controller import memory_batch
     from vita_e.policy.curation import image_is_heldout
     from vita_e.robot.dataset import Dataset
 
-    ds = Dataset(demos)
+    roots = [demos] if isinstance(demos, (str, Path)) else list(demos)
+    sets = [Dataset(r) for r in roots]
     images, texts, tasks, states, chunks, frame, val = [], [], [], [], [], [], []
     enc = controller.text_encoder
     instr_cache: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-    n_eps = min(len(ds), max_episodes or len(ds))
-    bar = Progress(n_eps, "expert data")
-    for n, (rec, arr) in enumerate(ds):
-        if n >= n_eps:
-            break
-        bar.update(n + 1)
-        if not rec.success:
-            continue
-        if rec.instruction not in instr_cache:
-            s, m = enc.encode([rec.instruction])
-            instr_cache[rec.instruction] = (s[0], m[0])
-        st, act = arr["state"], arr["action"]
-        T = len(st)
-        for k, row in enumerate(arr["image_tick"]):
-            fi = len(images)
-            images.append(downsample(arr["image_front"][k]))
-            texts.append(rec.instruction)
-            tasks.append(1 + controller.cfg.tasks.index(rec.task))
-            for off in range(STATE_OFFSETS):
-                t = int(row) + off
-                if t >= T:
-                    break
-                idx = np.minimum(np.arange(t, t + HORIZON), T - 1)
-                states.append(st[t])
-                chunks.append(act[idx])
-                frame.append(fi)
-                val.append(image_is_heldout(rec.seed))
+    caps = [min(len(ds), max_episodes or len(ds)) for ds in sets]
+    bar = Progress(sum(caps), "expert data")
+    seen = 0
+    for ds, cap in zip(sets, caps, strict=True):
+        for n, (rec, arr) in enumerate(ds):
+            if n >= cap:
+                break
+            seen += 1
+            bar.update(seen)
+            if not rec.success:
+                continue
+            if rec.instruction not in instr_cache:
+                s, m = enc.encode([rec.instruction])
+                instr_cache[rec.instruction] = (s[0], m[0])
+            st, act = arr["state"], arr["action"]
+            T = len(st)
+            for k, row in enumerate(arr["image_tick"]):
+                fi = len(images)
+                images.append(downsample(arr["image_front"][k]))
+                texts.append(rec.instruction)
+                tasks.append(1 + controller.cfg.tasks.index(rec.task))
+                for off in range(STATE_OFFSETS):
+                    t = int(row) + off
+                    if t >= T:
+                        break
+                    idx = np.minimum(np.arange(t, t + HORIZON), T - 1)
+                    states.append(st[t])
+                    chunks.append(act[idx])
+                    frame.append(fi)
+                    val.append(image_is_heldout(rec.seed))
     bar.close()
     if not images:
-        raise InputError(f"demos {demos}: no successful episodes with images")
+        raise InputError(f"demos {', '.join(map(str, roots))}: no successful episodes with images")
     ts = np.stack([instr_cache[t][0] for t in texts])
     tm = np.stack([instr_cache[t][1] for t in texts])
     bar = Progress(len(images), "controller hidden states")
@@ -133,7 +140,7 @@ def _lr(step: int, cfg: ExpertTrainConfig) -> float:
     return warmup_cosine(step, cfg.steps, cfg.warmup, cfg.lr)
 
 
-def train_expert(demos: str | Path, controller_ckpt: str | Path | None, run_dir: str | Path,
+def train_expert(demos: str | Path | Sequence[str | Path], controller_ckpt: str | Path | None, run_dir: str | Path,
                  out: str | Path | None, cfg: ExpertTrainConfig = ExpertTrainConfig(), *,
                  resume: bool = False, max_episodes: int | None = None,
                  log=print) -> dict[str, float]:

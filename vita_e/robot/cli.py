@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -105,6 +106,9 @@ def cmd_demos(args: argparse.Namespace) -> int:
     workers = _positive(args.workers, "--workers", 64)
     cams = CameraConfig(front_size=_size(args.image_size, "--image-size"),
                         wrist_size=_size(args.image_size, "--image-size") if args.wrist else None)
+    perturb = args.perturb
+    if not (math.isfinite(perturb) and 0 <= perturb <= 0.2):
+        raise InputError(f"--perturb {perturb}: expected a joint offset std in [0, 0.2] rad")
     total = len(tasks) * episodes
 
     def progress(rec, elapsed: float) -> None:
@@ -115,7 +119,7 @@ def cmd_demos(args: argparse.Namespace) -> int:
 
     elapsed = record_demos(args.out, tasks, episodes, seed=args.seed, cameras=cams,
                            image_every=every, workers=workers, overwrite=args.overwrite,
-                           progress=progress)
+                           perturb=perturb, progress=progress)
     size = sum(f.stat().st_size for f in Path(args.out).rglob("*") if f.is_file())
     summary = {"out": str(args.out), "episodes": total, "seconds": round(elapsed, 2),
                "seconds_per_episode": round(elapsed / total, 3), "bytes": size}
@@ -257,6 +261,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--wrist", action="store_true", help="also record the wrist camera")
     p.add_argument("--workers", type=int, default=1, help="processes")
     p.add_argument("--overwrite", action="store_true")
+    p.add_argument("--perturb", type=float, default=0.0, metavar="RAD",
+                   help="DART noise: execute the expert's action plus a smooth joint offset "
+                        "of this std (rad), record the clean action (default 0: clean)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_demos)

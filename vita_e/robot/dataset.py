@@ -10,7 +10,9 @@ Per-episode arrays (``T`` control ticks, ``K`` rendered ticks):
 
 * ``state``  (T, state_dim) float32 - joint positions (rad) + gripper opening (m), before the action
 * ``action`` (T, action_dim) float32 - joint targets (rad) + gripper command [0 open, 1 closed]
-* ``action_exact`` (T, action_dim) float64 - the same actions unrounded (for exact replay)
+* ``action_exact`` (T, action_dim) float64 - the actions as executed, unrounded (for exact
+  replay): the same as ``action`` for clean demonstrations; for DART-perturbed ones
+  (``--perturb``) ``action`` is the expert's clean label and this adds the offset
 * ``tick``   (T,) int32, ``time`` (T,) float64 - control tick and sim time of each row
 * ``image_<camera>`` (K, H, W, 3) uint8 and ``image_tick`` (K,) int32 - images and their row index
 * ``final_qpos`` (nq,) float64 - full simulator state at the end (replay checks it bit for bit)
@@ -80,7 +82,8 @@ class EpisodeRecord(BaseModel):
 FIELD_DOCS = {
     "state": "(T, state_dim) float32: joint positions rad + gripper opening m, before the action",
     "action": "(T, action_dim) float32: joint targets rad + gripper command (0 open, 1 closed)",
-    "action_exact": "(T, action_dim) float64: the actions as executed (exact replay)",
+    "action_exact": "(T, action_dim) float64: the actions as executed (exact replay); "
+                    "differs from action (the label) only in DART-perturbed demonstrations",
     "tick": "(T,) int32 control tick",
     "time": "(T,) float64 sim time s",
     "image_<camera>": "(K, H, W, 3) uint8 RGB",

@@ -14,6 +14,7 @@ from vita_e.robot.assets import WRIST_CAMERA
 from vita_e.robot.dataset import DatasetWriter, EpisodeRecord
 from vita_e.robot.embodiment import PANDA
 from vita_e.robot.episode import episode_scene, run_episode
+from vita_e.robot.perturbation import PerturbationConfig
 from vita_e.robot.protocol import Observation
 from vita_e.robot.scene import FRONT_CAMERA, CameraConfig
 from vita_e.robot.sim import MujocoRobot, RobotConfig
@@ -32,6 +33,7 @@ class DemoJob:
     seed: int
     cameras: CameraConfig
     image_every: int
+    perturb: float = 0.0  # DART joint offset std (rad); 0: clean demonstrations
 
 
 _ROBOT: MujocoRobot | None = None
@@ -55,6 +57,7 @@ def record_episode(job: DemoJob) -> EpisodeRecord:
     times: list[float] = []
     images: dict[str, list[np.ndarray]] = {k: [] for k in robot.cameras}
     image_rows: list[int] = []
+    executed: list[np.ndarray] = []
 
     def on_step(obs: Observation, action: np.ndarray) -> None:
         if obs.images:
@@ -67,7 +70,9 @@ def record_episode(job: DemoJob) -> EpisodeRecord:
         times.append(obs.time)
 
     result = run_episode(robot, task, job.seed, render_every=job.image_every, on_step=on_step,
-                         extra_ticks=EXTRA_TICKS)
+                         extra_ticks=EXTRA_TICKS,
+                         perturb=PerturbationConfig(job.perturb) if job.perturb > 0 else None,
+                         on_executed=executed.append)
     arrays: dict[str, np.ndarray] = {
         "state": np.asarray(states, dtype=np.float32),
         "action": np.asarray(actions, dtype=np.float32),
@@ -75,7 +80,7 @@ def record_episode(job: DemoJob) -> EpisodeRecord:
         "time": np.asarray(times, dtype=np.float64),
         "image_tick": np.asarray(image_rows, dtype=np.int32),
         "final_qpos": robot.data.qpos.copy(),
-        "action_exact": np.asarray(actions, dtype=np.float64),
+        "action_exact": np.asarray(executed, dtype=np.float64),
     }
     for k, frames in images.items():
         h, w = robot.cameras[k][1]
@@ -90,16 +95,20 @@ def record_episode(job: DemoJob) -> EpisodeRecord:
 
 def record_demos(root: str | Path, tasks: Sequence[str], episodes: int, *, seed: int = 0,
                  cameras: CameraConfig | None = None, image_every: int = 1, workers: int = 1,
-                 overwrite: bool = False,
+                 overwrite: bool = False, perturb: float = 0.0,
                  progress: Callable[[EpisodeRecord, float], None] | None = None) -> float:
-    """Record ``episodes`` per task (seeds ``seed..seed+episodes-1``); returns seconds taken."""
+    """Record ``episodes`` per task (seeds ``seed..seed+episodes-1``); returns seconds taken.
+
+    ``perturb`` > 0 records DART demonstrations: the robot executes the expert's action
+    plus a smooth joint offset of that std (rad), the dataset holds the clean action.
+    """
     cameras = cameras or CameraConfig()
     cfg = RobotConfig(cameras=cameras)
     cams = {FRONT_CAMERA: cameras.front_size}
     if cameras.wrist_size is not None:
         cams[WRIST_CAMERA] = cameras.wrist_size
     pairs = [(t, seed + e) for t in tasks for e in range(episodes)]
-    jobs = [DemoJob(str(root), n, t, s, cameras, image_every) for n, (t, s) in enumerate(pairs)]
+    jobs = [DemoJob(str(root), n, t, s, cameras, image_every, perturb) for n, (t, s) in enumerate(pairs)]
     t0 = time.perf_counter()
     with DatasetWriter(root, PANDA, control_hz=cfg.control_hz, physics_dt=cfg.physics_dt,
                        cameras=cams, image_every=image_every, overwrite=overwrite) as writer:

@@ -71,6 +71,8 @@ class ScriptedExpert:
         self._index = 0
         self._t0 = 0
         self._q = robot.command.q.copy()
+        self.last_phase = "approach"  # the segment and its progress (0..1) of the last act()
+        self.last_progress = 0.0
 
     # -------------------------------------------------------------- planning
     def _object_xy_yaw(self, name: str) -> tuple[np.ndarray, float]:
@@ -151,6 +153,7 @@ class ScriptedExpert:
         """Action for the coming tick: ``[7 joint targets, gripper]``."""
         dt = self.robot.control_period
         if self.done:
+            self.last_phase, self.last_progress = "done", 1.0
             return np.append(self._q, self.segments[-1].gripper)
         seg = self.segments[self._index]
         if seg.start is None:
@@ -162,6 +165,7 @@ class ScriptedExpert:
         yaw = seg.start[1] + s * (seg.end[1] - seg.start[1])
         self._q, _ = self.ik.solve(self._q, p, rot_z(yaw) @ R_DOWN)
         action = np.append(self._q, seg.gripper)
+        self.last_phase, self.last_progress = seg.name, min(t / seg.duration, 1.0)
         if t >= seg.duration - 1e-9:
             self._index += 1
         return action

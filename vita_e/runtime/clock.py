@@ -8,6 +8,7 @@ workers run for as long as they really take.
 
 from __future__ import annotations
 
+import gc
 import time
 from typing import Protocol
 
@@ -60,4 +61,16 @@ class RealClock:
             time.sleep(left - 0.002 if left > 0.003 else 0.0002)
 
 
-__all__ = ["Clock", "SimClock", "RealClock"]
+def freeze_heap() -> None:
+    """Before a real-time loop: collect, then move every live object out of the collector.
+
+    A full (generation-2) collection walks every tracked object with the GIL held; with
+    torch, MuJoCo and two models loaded that is ~400k objects and a stall of every thread
+    of 100-250 ms (``benchmarks/realtime_runtime.py`` measures it), several 20 Hz ticks.
+    What exists when the loop starts lives for the run, so only newer objects are scanned.
+    """
+    gc.collect()
+    gc.freeze()
+
+
+__all__ = ["Clock", "SimClock", "RealClock", "freeze_heap"]

@@ -35,7 +35,7 @@ from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 from vita_e.fsm.trace import TraceWriter
 from vita_e.robot.protocol import Observation, Robot
-from vita_e.runtime.clock import Clock, RealClock, SimClock
+from vita_e.runtime.clock import Clock, RealClock, SimClock, freeze_heap
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
 from vita_e.runtime.robot_driver import DriverTick, RobotDriver
@@ -192,6 +192,7 @@ class Runtime:
                 break
             cond = inst.controller.condition(image, "pick up the can")
             inst.expert.act(cond, obs.state)
+        freeze_heap()  # no full garbage collection stalls the loop (clock.freeze_heap)
 
     # ---- user input ----------------------------------------------------------------
     def say(self, text: str, label: str | None = None) -> int:

@@ -39,7 +39,7 @@ from websockets.sync.client import ClientConnection, connect
 
 from vita_e.fsm import events as ev
 from vita_e.robot.protocol import Robot
-from vita_e.runtime.clock import RealClock
+from vita_e.runtime.clock import RealClock, freeze_heap
 from vita_e.runtime.robot_driver import RobotDriver
 from vita_e.scenario.schema import Step
 from vita_e.server import messages as m
@@ -282,6 +282,7 @@ class RobotClient:
         obs_every = max(1, round(1.0 / (self.metadata.observation_hz * self.period)))
         tl = Timeline(timeline, condition=_condition) if timeline else None
         adapter = _TimelineView(self)
+        freeze_heap()  # no full garbage collection stalls the 20 Hz loop
         clock = RealClock()
         idle_since: float | None = None
         try:
