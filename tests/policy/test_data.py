@@ -283,7 +283,7 @@ def test_container_and_compound_acts_name_the_object(family: str) -> None:
         assert target_text(u.intent, OBJS, obj=u.obj) == (
             f"[RES] sorry, i cannot do that with the {u.obj}.")
         if family.startswith("imp_act_"):  # "shake the soda and then open it": the first object
-            assert " it" in u.text and " then " in f" {u.text} " or " and " in u.text
+            assert " it" in u.text and (" then " in f" {u.text} " or " and " in u.text)
 
 
 def test_open_fill_pour_on_a_scene_object_always_name_it() -> None:

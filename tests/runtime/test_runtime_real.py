@@ -90,17 +90,34 @@ def test_a_real_time_run_takes_what_is_loaded_out_of_garbage_collection(robot) -
     import gc
 
     gc.unfreeze()
-    loaded = [{"weights": i} for i in range(20_000)]  # stands for the loaded models
+    loaded = [[i] for i in range(2_000)]  # tracked containers, standing for the loaded models
     models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.001),
                                  DriftExpert(delay_s=0.005)) for _ in range(2))
-    try:
-        with Runtime(models, robot, config=REAL) as rt:
-            frozen = gc.get_freeze_count()
-            rt.run_for(0.1)
-        assert frozen >= len(loaded)  # a full collection no longer walks them
-        assert not any(o is loaded for o in gc.get_objects())  # frozen: not tracked by gen 0-2
-    finally:
-        gc.unfreeze()
+    with Runtime(models, robot, config=REAL) as rt:
+        tracked = {id(o) for o in gc.get_objects()}
+        rt.run_for(0.1)
+        assert gc.get_freeze_count() > 0
+        assert not any(id(o) in tracked for o in loaded)  # a full collection skips them
+    # closed: the heap is thawed, so the run's own cycles can be collected again
+    assert gc.get_freeze_count() == 0
+    tracked = {id(o) for o in gc.get_objects()}
+    assert all(id(o) in tracked for o in loaded)
     with Runtime(models, robot) as sim:  # the simulated clock leaves the collector alone
         sim.run_for(0.1)
+        assert gc.get_freeze_count() == 0
+
+
+def test_nested_freezes_thaw_when_the_last_loop_ends() -> None:
+    import gc
+
+    from vita_e.runtime.clock import freeze_heap, thaw_heap
+
+    gc.unfreeze()
+    freeze_heap()
+    freeze_heap()  # two loops in one process (a server session and a client, say)
+    thaw_heap()
+    assert gc.get_freeze_count() > 0  # the other loop still runs
+    thaw_heap()
+    assert gc.get_freeze_count() == 0
+    thaw_heap()  # an extra thaw is harmless
     assert gc.get_freeze_count() == 0

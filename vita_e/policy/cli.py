@@ -35,7 +35,7 @@ def cmd_data_controller(args: argparse.Namespace) -> int:
 def cmd_train_controller(args: argparse.Namespace) -> int:
     from vita_e.policy.train_controller import TrainConfig, train_controller
 
-    if args.finetune and args.init_from is None:
+    if args.finetune and args.init_from is None and not args.resume:
         raise InputError("--finetune needs --init-from CKPT (the controller to continue)")
     if not (args.lr > 0 and args.lr < 1):
         raise InputError(f"--lr {args.lr}: expected a learning rate in (0, 1)")

@@ -44,6 +44,19 @@ def _a_list(names: Sequence[str]) -> str:
     return arts[0] if len(arts) == 1 else ", ".join(arts[:-1]) + " and " + arts[-1]
 
 
+def _two_objects(obj: str | None, obj2: str | None, present: Sequence[str], both: str,
+                 neither: str) -> str:
+    """An answer about two objects: ``both`` / ``neither`` seen, or the one that is."""
+    assert obj is not None and obj2 is not None and obj != obj2
+    seen = [o for o in (obj, obj2) if o in present]
+    if len(seen) == 2:
+        return both
+    if not seen:
+        return neither
+    other = obj2 if seen[0] == obj else obj
+    return f"[RES] i can see the {seen[0]}, but there is no {other}."
+
+
 def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
                 obj: str | None = None, acting: str | None = None, done: bool = False,
                 obj2: str | None = None) -> str:
@@ -84,23 +97,11 @@ def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
             return f"[RES] sorry, i do not see the {obj} here."
         return f"[RES] sorry, i cannot do that with the {obj}."
     if intent == "question_two":
-        assert obj is not None and obj2 is not None and obj != obj2
-        seen = [o for o in (obj, obj2) if o in present]
-        if len(seen) == 2:
-            return f"[RES] yes, i can see both the {obj} and the {obj2}."
-        if not seen:
-            return f"[RES] no, i do not see the {obj} or the {obj2}."
-        other = obj2 if seen[0] == obj else obj
-        return f"[RES] i can see the {seen[0]}, but there is no {other}."
+        return _two_objects(obj, obj2, present, f"[RES] yes, i can see both the {obj} and the {obj2}.",
+                            f"[RES] no, i do not see the {obj} or the {obj2}.")
     if intent == "question_near":  # "is the plate next to the can": name both, claim no place
-        assert obj is not None and obj2 is not None and obj != obj2
-        seen = [o for o in (obj, obj2) if o in present]
-        if len(seen) == 2:
-            return f"[RES] i can see the {obj} and the {obj2}."
-        if not seen:
-            return f"[RES] i do not see the {obj} or the {obj2}."
-        other = obj2 if seen[0] == obj else obj
-        return f"[RES] i can see the {seen[0]}, but there is no {other}."
+        return _two_objects(obj, obj2, present, f"[RES] i can see the {obj} and the {obj2}.",
+                            f"[RES] i do not see the {obj} or the {obj2}.")
     if intent == "question_see":
         if not present:
             return "[RES] i do not see any objects on the table."

@@ -267,7 +267,7 @@ def _copy_all(net: ControllerNet, path: str | Path) -> None:
     for k in mine:
         if k not in ck["model"] or ck["model"][k].shape != mine[k].shape:
             raise InputError(f"--finetune: {path}: {k} missing or of another shape")
-    net.load_state_dict(ck["model"])
+    net.load_state_dict({k: ck["model"][k] for k in mine})
 
 
 def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path | None,
@@ -289,6 +289,9 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
     ck = load_checkpoint(last, kind="controller") if resume else None
     # frozen condition (``init_from``): a resumed run keeps what it started with
     keep = bool(ck.get("keep_condition", False)) if ck is not None else init_from is not None
+    if ck is not None:  # what the run was started with, not the resuming command's flags
+        finetune = bool(ck.get("finetune", False))
+        init_from = ck.get("init_from") or init_from
     opt_v = torch.optim.AdamW(net.vision.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     opt_d = torch.optim.AdamW(_decoder_params(net, keep), lr=cfg.lr,
                               weight_decay=cfg.weight_decay)
@@ -326,7 +329,8 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
                         optimizer_vision=opt_v.state_dict(), optimizer_decoder=opt_d.state_dict(),
                         step=done, elapsed=time.perf_counter() - t0,
                         rng=json.dumps(rng.bit_generator.state), torch_rng=torch.get_rng_state(),
-                        keep_condition=keep)
+                        keep_condition=keep, finetune=finetune,
+                        init_from=str(init_from) if init_from is not None else None)
 
     def record(rec: dict[str, float]) -> None:
         with metrics_path.open("a") as f:
@@ -398,7 +402,8 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         save_checkpoint(out, "controller", mcfg.to_dict(),
                         {k: v.clone() for k, v in net.state_dict().items()},
                         metrics=final, train_config={**cfg.__dict__,
-                                                     "init_from": str(init_from) if keep else None,
+                                                     "init_from": str(init_from) if keep and init_from is not None
+                                                     else None,
                                                      "finetune": finetune})
         log(f"wrote {out}")
     return final

@@ -102,6 +102,8 @@ def record_demos(root: str | Path, tasks: Sequence[str], episodes: int, *, seed:
     ``perturb`` > 0 records DART demonstrations: the robot executes the expert's action
     plus a smooth joint offset of that std (rad), the dataset holds the clean action.
     """
+    if perturb != 0:
+        PerturbationConfig(perturb)  # refuses a negative or non-finite scale here, not silently
     cameras = cameras or CameraConfig()
     cfg = RobotConfig(cameras=cameras)
     cams = {FRONT_CAMERA: cameras.front_size}

@@ -9,6 +9,7 @@ workers run for as long as they really take.
 from __future__ import annotations
 
 import gc
+import threading
 import time
 from typing import Protocol
 
@@ -61,6 +62,10 @@ class RealClock:
             time.sleep(left - 0.002 if left > 0.003 else 0.0002)
 
 
+_FREEZES = 0  # loops that currently hold the heap frozen (freeze_heap / thaw_heap)
+_FREEZE_LOCK = threading.Lock()
+
+
 def freeze_heap() -> None:
     """Before a real-time loop: collect, then move every live object out of the collector.
 
@@ -68,9 +73,25 @@ def freeze_heap() -> None:
     torch, MuJoCo and two models loaded that is ~400k objects and a stall of every thread
     of 100-250 ms (``benchmarks/realtime_runtime.py`` measures it), several 20 Hz ticks.
     What exists when the loop starts lives for the run, so only newer objects are scanned.
+    Pair it with :func:`thaw_heap` when the loop ends: frozen cycles are never freed, so a
+    process that runs many loops (a server, a test suite) would keep every one alive.
     """
-    gc.collect()
-    gc.freeze()
+    global _FREEZES
+    with _FREEZE_LOCK:
+        gc.collect()
+        gc.freeze()
+        _FREEZES += 1
 
 
-__all__ = ["Clock", "SimClock", "RealClock", "freeze_heap"]
+def thaw_heap() -> None:
+    """The loop that called :func:`freeze_heap` ended; the last one out unfreezes."""
+    global _FREEZES
+    with _FREEZE_LOCK:
+        if _FREEZES == 0:
+            return
+        _FREEZES -= 1
+        if _FREEZES == 0:
+            gc.unfreeze()
+
+
+__all__ = ["Clock", "SimClock", "RealClock", "freeze_heap", "thaw_heap"]

@@ -35,7 +35,7 @@ from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 from vita_e.fsm.trace import TraceWriter
 from vita_e.robot.protocol import Observation, Robot
-from vita_e.runtime.clock import Clock, RealClock, SimClock, freeze_heap
+from vita_e.runtime.clock import Clock, RealClock, SimClock, freeze_heap, thaw_heap
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
 from vita_e.runtime.robot_driver import DriverTick, RobotDriver
@@ -143,6 +143,7 @@ class Runtime:
         self.speech = SpeechChannel(timing.speech_words_per_second)
         self.record = RunRecord(self.period)
         self.record.speech = self.speech.segments
+        self._heap_frozen = False  # set by _warm_up; close() thaws it
         if self.config.clock == "real":
             self._warm_up()
         self.clock: Clock = RealClock() if self.config.clock == "real" else SimClock()
@@ -193,6 +194,7 @@ class Runtime:
             cond = inst.controller.condition(image, "pick up the can")
             inst.expert.act(cond, obs.state)
         freeze_heap()  # no full garbage collection stalls the loop (clock.freeze_heap)
+        self._heap_frozen = True
 
     # ---- user input ----------------------------------------------------------------
     def say(self, text: str, label: str | None = None) -> int:
@@ -282,6 +284,9 @@ class Runtime:
                 done.set()
         if self._own_trace is not None:
             self._own_trace.close()
+        if self._heap_frozen:
+            self._heap_frozen = False
+            thaw_heap()
 
     def __enter__(self) -> Runtime:
         return self

@@ -90,9 +90,11 @@ def register_demo(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demo", help="one narrated session: question, action, switch, stop, [END]")
     p.add_argument("--out", default="runs/demo", help="where the video, picture and trace go")
     p.add_argument("--clock", choices=("sim", "real"), default="sim")
-    # the shipped session: scene seed 0 + 5 with the experts' noise seeded 5 (another seed
-    # is another table layout; the learned expert does not finish every one of them)
-    p.add_argument("--seed", type=int, default=5)
+    # the shipped session: scene seed 0 + 1 with the experts' noise seeded 1 (another seed
+    # is another table layout; the learned expert does not finish every one of them: with
+    # the shipped models seeds 1 and 3 complete every step, 2 and 5 miss the final pick-up
+    # from the pose the stop left the arm in - docs/runtime.md)
+    p.add_argument("--seed", type=int, default=1)
     p.add_argument("--scenario", default=str(DEMO_FILE), help=argparse.SUPPRESS)
     p.add_argument("--no-video", action="store_true")
     p.add_argument("--audio", action="store_true", help="also render speech.wav (espeak-ng)")

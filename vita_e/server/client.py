@@ -39,7 +39,7 @@ from websockets.sync.client import ClientConnection, connect
 
 from vita_e.fsm import events as ev
 from vita_e.robot.protocol import Robot
-from vita_e.runtime.clock import RealClock, freeze_heap
+from vita_e.runtime.clock import RealClock, freeze_heap, thaw_heap
 from vita_e.runtime.robot_driver import RobotDriver
 from vita_e.scenario.schema import Step
 from vita_e.server import messages as m
@@ -310,6 +310,7 @@ class RobotClient:
                 elif tl is not None:
                     idle_since = None
         finally:
+            thaw_heap()
             self.close()
         return self.record
 
