@@ -25,8 +25,12 @@ import statistics
 import threading
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from vita_e.runtime import ModelInstance
 
 ROOT = Path(__file__).resolve().parents[1]
 TEXTS = [f"could you tell me what you see {i}" for i in range(64)]
@@ -111,12 +115,9 @@ class GcPauses:
         gc.callbacks.remove(self)
 
 
-def full_collection(controller: str | None = None, expert: str | None = None,
-                    repeats: int = 5) -> dict[str, float]:
-    """A full collection with both models loaded: every object tracked vs frozen."""
-    from vita_e.scenario.runner import load_models
-
-    models = load_models(controller, expert, threads=1)  # noqa: F841 - kept alive for the timing
+def full_collection(repeats: int = 5) -> dict[str, float]:
+    """A full collection with the models loaded (the caller holds them): every object
+    tracked vs frozen."""
 
     def timed() -> float:
         ts = []
@@ -136,58 +137,56 @@ def full_collection(controller: str | None = None, expert: str | None = None,
             "ratio": unfrozen / max(frozen, 1e-9)}
 
 
-def realtime(trials: int, controller: str | None = None, expert: str | None = None
-             ) -> dict[str, object]:
+def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[str, object]:
     from vita_e.fsm import events as ev
     from vita_e.runtime import RuntimeConfig
-    from vita_e.scenario.runner import ScenarioSession, load_models
+    from vita_e.scenario.runner import ScenarioSession
     from vita_e.scenario.schema import load_scenario
 
     scn_dir = ROOT / "spec" / "scenarios"
     names = ["concurrency.yaml", "emergency_stop_during_action.yaml",
              "action_switching_can_to_toy.yaml", "estop_input.yaml"]
-    session = ScenarioSession(load_models(controller, expert, threads=1), RuntimeConfig(clock="real"))
+    session = ScenarioSession(models, RuntimeConfig(clock="real"))
     lateness, duration, missed, ticks = [], [], 0, 0
     stop, ctrl_decision, estop_ticks, voice_idle, voice_acting = [], [], [], [], []
     successes: dict[str, list[bool]] = {}
-    pauses = GcPauses().__enter__()
     windows: list[tuple[float, float]] = []  # each trial's run (model set-up excluded)
     try:
-        for name in names:
-            scn = load_scenario(scn_dir / name)
-            for seed in range(trials):
-                t_run = time.perf_counter()
-                r = session.run(scn, seed, picture=False)
-                windows.append((t_run, time.perf_counter()))
-                rec = r.record
-                successes.setdefault(scn.name, []).append(r.success)
-                period = rec.period
-                for s in rec.ticks[2:]:
-                    lateness.append(s.lateness)
-                    duration.append(s.duration)
-                    missed += s.lateness > period or s.duration > period
-                    ticks += 1
-                for inp in rec.inputs:
-                    if inp.kind == "estop":
-                        h = [c.tick for c in rec.commands
-                             if isinstance(c.item, ev.Halt) and c.item.category == 0]
-                        estop_ticks.append(h[0] - inp.tick if h else float("inf"))
-                        continue
-                    d = rec.decided(inp.uid or -1)
-                    if d is None:
-                        continue
-                    if d.outcome == "halted":
-                        halt = rec.first(ev.Halt, inp.t)
-                        first = next(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
-                                     and e.item.turn == d.turn)
-                        stop.append(halt.t - inp.t)
-                        ctrl_decision.append(first - inp.t)  # [HALT] is its first piece
-                    started = rec.answer_start(inp.uid or -1)
-                    if d.outcome == "answered" and started is not None:
-                        acting = any(t <= inp.t for _, _, t in rec.loops.values())
-                        (voice_acting if acting else voice_idle).append(started - inp.t)
+        with GcPauses() as pauses:
+            for name in names:
+                scn = load_scenario(scn_dir / name)
+                for seed in range(trials):
+                    t_run = time.perf_counter()
+                    r = session.run(scn, seed, picture=False)
+                    windows.append((t_run, time.perf_counter()))
+                    rec = r.record
+                    successes.setdefault(scn.name, []).append(r.success)
+                    period = rec.period
+                    for s in rec.ticks[2:]:
+                        lateness.append(s.lateness)
+                        duration.append(s.duration)
+                        missed += s.lateness > period or s.duration > period
+                        ticks += 1
+                    for inp in rec.inputs:
+                        if inp.kind == "estop":
+                            h = [c.tick for c in rec.commands
+                                 if isinstance(c.item, ev.Halt) and c.item.category == 0]
+                            estop_ticks.append(h[0] - inp.tick if h else float("inf"))
+                            continue
+                        d = rec.decided(inp.uid or -1)
+                        if d is None:
+                            continue
+                        if d.outcome == "halted":
+                            halt = rec.first(ev.Halt, inp.t)
+                            first = next(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
+                                         and e.item.turn == d.turn)
+                            stop.append(halt.t - inp.t)
+                            ctrl_decision.append(first - inp.t)  # [HALT] is its first piece
+                        started = rec.answer_start(inp.uid or -1)
+                        if d.outcome == "answered" and started is not None:
+                            acting = any(t <= inp.t for _, _, t in rec.loops.values())
+                            (voice_acting if acting else voice_idle).append(started - inp.t)
     finally:
-        pauses.__exit__()
         session.close()
     lat = np.asarray(lateness)
     inside = [p for p in pauses.pauses if any(a <= p[2] <= b for a, b in windows)]
@@ -219,9 +218,12 @@ def main() -> None:
     ap.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     ap.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     args = ap.parse_args()
+    from vita_e.scenario.runner import load_models
+
     ov = overlap(args.calls)
-    full = full_collection(args.controller, args.expert)
-    rt = realtime(args.trials, args.controller, args.expert)
+    models = load_models(args.controller, args.expert, threads=1)
+    full = full_collection()
+    rt = realtime(args.trials, models)
     if args.json:
         print(json.dumps({"overlap": ov, "gc_full_collection": full, "realtime": rt}))
         return

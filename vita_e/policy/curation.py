@@ -262,7 +262,8 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             # stopped mid-task: after a [HALT] the arm is out in a demo pose but no task
             # runs, and the next request ("okay, go on and pick up the can") comes from there
             halted = not is_acting and rng.random() < HALTED_SHARE
-            img = int(rng.choice(acting_idx if is_acting or halted else scene_idx))
+            base = acting_idx if is_acting or halted else scene_idx
+            img = int(rng.choice(base))
             acting = TASK_LIST[pool.task[img] - 1] if is_acting else None
             if cat in ("action", "cannot_execute"):
                 # half of the refusals are out-of-skill requests (impossible acts, chores),
@@ -276,8 +277,7 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
                         task = TASK_LIST[(TASK_LIST.index(task) + 1) % len(TASK_LIST)]
                     need = set(TASKS[task].required_objects)
                     want_possible = cat == "action"
-                    # find an image of the same kind whose objects match the wanted outcome
-                    base = acting_idx if is_acting or halted else scene_idx
+                    # find an image of the same kind (base) whose objects match the outcome
                     for _ in range(50):
                         if need.issubset(present[img]) == want_possible and (
                                 acting is None or acting != task):

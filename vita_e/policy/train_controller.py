@@ -258,7 +258,8 @@ def _copy_condition(net: ControllerNet, path: str | Path) -> int:
 
 
 def _copy_all(net: ControllerNet, path: str | Path) -> None:
-    """Every weight from a controller checkpoint of the same vocabulary and shapes."""
+    """Every weight from a controller checkpoint of the same vocabulary and shapes (the
+    condition modules included, so it replaces :func:`_copy_condition`)."""
     ck = load_checkpoint(path, kind="controller")
     if tuple(ck["config"].get("vocab", ())) != tuple(net.cfg.vocab):
         raise InputError(f"--finetune: {path} has another output vocabulary; "
@@ -307,9 +308,10 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         torch.set_rng_state(ck["torch_rng"])
         log(f"resumed from {last} at step {start}")
     elif init_from is not None:
-        _copy_condition(net, init_from)
         if finetune:
             _copy_all(net, init_from)
+        else:
+            _copy_condition(net, init_from)
         start = cfg.vision_steps
         log(f"vision encoder, task and segment embeddings from {init_from} (frozen); "
             "training the text projection and the decoder only"
@@ -401,9 +403,8 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
     if out is not None:
         save_checkpoint(out, "controller", mcfg.to_dict(),
                         {k: v.clone() for k, v in net.state_dict().items()},
-                        metrics=final, train_config={**cfg.__dict__,
-                                                     "init_from": str(init_from) if keep and init_from is not None
-                                                     else None,
-                                                     "finetune": finetune})
+                        metrics=final, train_config={
+                            **cfg.__dict__, "finetune": finetune,
+                            "init_from": str(init_from) if keep and init_from is not None else None})
         log(f"wrote {out}")
     return final

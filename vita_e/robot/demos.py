@@ -33,7 +33,7 @@ class DemoJob:
     seed: int
     cameras: CameraConfig
     image_every: int
-    perturb: float = 0.0  # DART joint offset std (rad); 0: clean demonstrations
+    perturb: PerturbationConfig | None = None  # DART noise; None: clean demonstrations
 
 
 _ROBOT: MujocoRobot | None = None
@@ -71,8 +71,7 @@ def record_episode(job: DemoJob) -> EpisodeRecord:
 
     result = run_episode(robot, task, job.seed, render_every=job.image_every, on_step=on_step,
                          extra_ticks=EXTRA_TICKS,
-                         perturb=PerturbationConfig(job.perturb) if job.perturb > 0 else None,
-                         on_executed=executed.append)
+                         perturb=job.perturb, on_executed=executed.append)
     arrays: dict[str, np.ndarray] = {
         "state": np.asarray(states, dtype=np.float32),
         "action": np.asarray(actions, dtype=np.float32),
@@ -102,15 +101,15 @@ def record_demos(root: str | Path, tasks: Sequence[str], episodes: int, *, seed:
     ``perturb`` > 0 records DART demonstrations: the robot executes the expert's action
     plus a smooth joint offset of that std (rad), the dataset holds the clean action.
     """
-    if perturb != 0:
-        PerturbationConfig(perturb)  # refuses a negative or non-finite scale here, not silently
+    # built (and so checked: a negative or non-finite scale is refused) once, not per job
+    noise = PerturbationConfig(perturb) if perturb != 0 else None
     cameras = cameras or CameraConfig()
     cfg = RobotConfig(cameras=cameras)
     cams = {FRONT_CAMERA: cameras.front_size}
     if cameras.wrist_size is not None:
         cams[WRIST_CAMERA] = cameras.wrist_size
     pairs = [(t, seed + e) for t in tasks for e in range(episodes)]
-    jobs = [DemoJob(str(root), n, t, s, cameras, image_every, perturb) for n, (t, s) in enumerate(pairs)]
+    jobs = [DemoJob(str(root), n, t, s, cameras, image_every, noise) for n, (t, s) in enumerate(pairs)]
     t0 = time.perf_counter()
     with DatasetWriter(root, PANDA, control_hz=cfg.control_hz, physics_dt=cfg.physics_dt,
                        cameras=cams, image_every=image_every, overwrite=overwrite) as writer:

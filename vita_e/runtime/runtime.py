@@ -143,7 +143,6 @@ class Runtime:
         self.speech = SpeechChannel(timing.speech_words_per_second)
         self.record = RunRecord(self.period)
         self.record.speech = self.speech.segments
-        self._heap_frozen = False  # set by _warm_up; close() thaws it
         if self.config.clock == "real":
             self._warm_up()
         self.clock: Clock = RealClock() if self.config.clock == "real" else SimClock()
@@ -193,8 +192,7 @@ class Runtime:
                 break
             cond = inst.controller.condition(image, "pick up the can")
             inst.expert.act(cond, obs.state)
-        freeze_heap()  # no full garbage collection stalls the loop (clock.freeze_heap)
-        self._heap_frozen = True
+        freeze_heap()  # no full garbage collection stalls the loop; close() thaws it
 
     # ---- user input ----------------------------------------------------------------
     def say(self, text: str, label: str | None = None) -> int:
@@ -284,8 +282,7 @@ class Runtime:
                 done.set()
         if self._own_trace is not None:
             self._own_trace.close()
-        if self._heap_frozen:
-            self._heap_frozen = False
+        if self.clock.realtime:  # _warm_up froze the heap (close runs once: _closed)
             thaw_heap()
 
     def __enter__(self) -> Runtime:
