@@ -37,7 +37,8 @@ models: $(STAMP)
 	    --image-every 8 --out data/demos --overwrite --quiet
 	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e robot demos --task all --episodes 150 --seed 300 \
 	    --image-every 8 --perturb 0.02 --workers 2 --out data/demos_dart --overwrite --quiet
-	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e data controller --demos data/demos --out data/controller
+	MUJOCO_GL=$${MUJOCO_GL:-egl} $(BIN)/vita-e data controller --demos data/demos --out data/controller \
+	    --hidden-from vita_e/policy/checkpoints/controller.pt
 	$(BIN)/vita-e train controller --data data/controller --run runs/controller
 	$(BIN)/vita-e train expert --demos data/demos data/demos_dart --run runs/expert
 

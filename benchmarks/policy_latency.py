@@ -3,6 +3,8 @@
 * Controller, time to the first control token. Ours: stream, stop at the first piece
   (the decision is known). Baseline: the authors' way - generate the whole reply, then
   look at its first token. A new utterance each call (the text encoder runs every time).
+  Also ours while acting with a new frame and a new reference image each call (both
+  encoded; the worst case of the scene memory).
 * Action expert, one 16-step chunk (4 Euler steps), from the rendered image and state.
   Ours: the controller's hidden states and their keys/values computed once per chunk.
   Baseline: the same DiT re-encoding the hidden states at every Euler step.
@@ -59,11 +61,22 @@ def main() -> None:
         _ = whole.split(" ", 1)[0]
         base.append(time.perf_counter() - t0)
     assert first.startswith("[")
-    (om, op), (bm, bp) = _stats(ours), _stats(base)
+    # the worst case while acting: a new frame and a new reference image, both encoded
+    # (the runtime's reference stays the same object for a task, so it is encoded once)
+    acting = []
+    for i in range(args.calls):
+        inp = ControllerInput(image.copy(), f"forget that, pick up the can instead {i}",
+                              "put the toy in the basket", reference=image.copy())
+        t0 = time.perf_counter()
+        next(iter(ctrl.stream(inp)))
+        acting.append(time.perf_counter() - t0)
+    (om, op), (bm, bp), (am, ap_) = _stats(ours), _stats(base), _stats(acting)
     print(f"controller time to first control token (threads={args.threads}, {args.calls} calls)")
     print(f"  {'streamed (ours)':<34} median {om:6.1f} ms  p95 {op:6.1f} ms")
     print(f"  {'whole reply, then first token':<34} median {bm:6.1f} ms  p95 {bp:6.1f} ms")
     print(f"  ratio baseline / ours: {bm / om:.2f}x")
+    print(f"  {'streamed, acting, new frame + ref':<34} median {am:6.1f} ms  p95 {ap_:6.1f} ms "
+          "(both images encoded)")
 
     net = expert.net
     ours, base = [], []

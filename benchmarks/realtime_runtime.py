@@ -4,7 +4,8 @@
    processes (torch 1 thread each): does inference of the two models truly overlap?
 2. The 20 Hz loop while both models infer (a question answered during an action, a
    stop, a switch): missed deadlines (a tick whose work overran the period, or that
-   started a period late) and tick jitter (start lateness, p50 / p99 / max).
+   started a period late) and tick jitter (start lateness, p50 / p99 / max); each missed
+   tick is listed with its scenario, seed, timing and any collection that overlapped it.
 3. Latency: stop (utterance -> commanded stop) against the controller's own decision
    latency + 1 tick; the e-stop input (model-free) in ticks; the voice answer while
    acting against the idle voice answer (ratio).
@@ -147,9 +148,10 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[s
     names = ["concurrency.yaml", "emergency_stop_during_action.yaml",
              "action_switching_can_to_toy.yaml", "estop_input.yaml"]
     session = ScenarioSession(models, RuntimeConfig(clock="real"))
-    lateness, duration, missed, ticks = [], [], 0, 0
+    lateness, duration, missed, ticks = [], [], [], 0
     stop, ctrl_decision, estop_ticks, voice_idle, voice_acting = [], [], [], [], []
     successes: dict[str, list[bool]] = {}
+    why: dict[str, set[str]] = {}  # distinct reasons trials failed
     windows: list[tuple[float, float]] = []  # each trial's run (model set-up excluded)
     try:
         with GcPauses() as pauses:
@@ -161,11 +163,21 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[s
                     windows.append((t_run, time.perf_counter()))
                     rec = r.record
                     successes.setdefault(scn.name, []).append(r.success)
+                    if not r.success:
+                        why.setdefault(scn.name, set()).update(r.failures)
                     period = rec.period
                     for s in rec.ticks[2:]:
                         lateness.append(s.lateness)
                         duration.append(s.duration)
-                        missed += s.lateness > period or s.duration > period
+                        if s.lateness > period or s.duration > period:
+                            a = (rec.clock_origin or 0.0) + s.t  # when it should have started
+                            b = a + s.lateness + s.duration
+                            gcs = [f"gen {g} {d * 1e3:.0f} ms" for g, d, t0 in pauses.pauses
+                                   if t0 < b and t0 + d > a - period]
+                            missed.append({"scenario": scn.name, "seed": seed, "tick": s.tick,
+                                           "late_ms": round(s.lateness * 1e3, 1),
+                                           "work_ms": round(s.duration * 1e3, 1),
+                                           "collections": gcs})
                         ticks += 1
                     for inp in rec.inputs:
                         if inp.kind == "estop":
@@ -192,11 +204,13 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[s
     inside = [p for p in pauses.pauses if any(a <= p[2] <= b for a, b in windows)]
     longest = max(inside, key=lambda p: p[1], default=(0, 0.0, 0.0))
     return {
-        "ticks": ticks, "missed_deadlines": missed,
+        "ticks": ticks, "missed_deadlines": len(missed),
+        "missed": missed,
         "lateness_ms": {"p50": float(np.percentile(lat, 50) * 1e3),
                         "p99": float(np.percentile(lat, 99) * 1e3), "max": float(lat.max() * 1e3)},
         "tick_work_ms": {"p50": float(np.median(duration) * 1e3),
-                         "p99": float(np.percentile(duration, 99) * 1e3)},
+                         "p99": float(np.percentile(duration, 99) * 1e3),
+                         "max": float(np.max(duration) * 1e3)},
         "stop_s": stop, "stop_decision_s": ctrl_decision,
         "stop_within_decision_plus_tick": all(
             s <= d + 0.05 + 1e-6 for s, d in zip(stop, ctrl_decision, strict=True)),
@@ -205,6 +219,7 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[s
         "voice_ratio": (statistics.median(voice_acting) / statistics.median(voice_idle)
                         if voice_idle and voice_acting else None),
         "success": {k: f"{sum(v)}/{len(v)}" for k, v in successes.items()},
+        "failures": {k: sorted(v) for k, v in why.items()},
         "gc": {"collections": len(inside), "longest_ms": longest[1] * 1e3,
                "longest_generation": longest[0]},
     }
@@ -237,10 +252,15 @@ def main() -> None:
           f"(the baseline walks them all; frozen, only new objects)")
     print(f"real-time loop over {rt['ticks']} ticks ({args.trials} trials x 4 scenarios)")
     print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}")
+    for m in rt["missed"]:
+        print(f"    missed: {m['scenario']} seed {m['seed']} tick {m['tick']}: started "
+              f"{m['late_ms']} ms late, work {m['work_ms']} ms; collections overlapping: "
+              f"{', '.join(m['collections']) or 'none'}")
     lm = rt["lateness_ms"]
     print(f"  tick start lateness p50 {lm['p50']:.2f} ms, p99 {lm['p99']:.2f} ms, max {lm['max']:.2f} ms")
     tw = rt["tick_work_ms"]
-    print(f"  tick work p50 {tw['p50']:.2f} ms, p99 {tw['p99']:.2f} ms (period 50 ms)")
+    print(f"  tick work p50 {tw['p50']:.2f} ms, p99 {tw['p99']:.2f} ms, max {tw['max']:.2f} ms "
+          f"(period 50 ms)")
     if rt["stop_s"]:
         print(f"  stop latency median {med(rt['stop_s']) * 1e3:.0f} ms vs the controller's decision "
               f"{med(rt['stop_decision_s']) * 1e3:.0f} ms; every stop <= decision + 1 tick: "
@@ -254,6 +274,8 @@ def main() -> None:
     print(f"  garbage collections while the trials ran: {g['collections']}, longest "
           f"{g['longest_ms']:.1f} ms (generation {g['longest_generation']})")
     print(f"  scenario successes: {rt['success']}")
+    for name, reasons in rt["failures"].items():
+        print(f"    {name} failed: {'; '.join(reasons)}")
 
 
 if __name__ == "__main__":

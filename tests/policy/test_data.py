@@ -14,7 +14,8 @@ from vita_e.robot.tasks import TASKS
 
 ALL_FAMILY_TABLES = ("PICK_FAMILIES", "PUT_FAMILIES", "IMPOSSIBLE_FAMILIES", "HALT_FAMILIES",
                      "SEE_FAMILIES", "IS_FAMILIES", "TWO_FAMILIES", "DOING_FAMILIES",
-                     "NOISE_FAMILIES", "HALT_REASON_FAMILIES", "NEAR_FAMILIES")
+                     "NOISE_FAMILIES", "HALT_REASON_FAMILIES", "NEAR_FAMILIES",
+                     "PICKABLE_FAMILIES")
 
 
 def test_same_seed_same_utterances_and_splits_are_disjoint() -> None:
@@ -187,7 +188,7 @@ def test_time_to_and_relative_clauses_keep_the_task(task: str, family: str) -> N
     for u in _draws(lambda g: g.act(task), family):
         assert u.intent == "act" and u.task == task
         if "rel" in family:  # a relative clause names another scene object: not the target
-            text = " " + " ".join(tokenize(u.text)) + " "
+            text = " " + " ".join(tokenize(u.text.replace("!", " "))) + " "
             nouns = {o for o in OBJS for n in phrasing.NOUNS[o] if f" {n} " in text}
             assert nouns - set(need), u.text
         ok = parse(target_text(u.intent, need, task=u.task))
@@ -292,7 +293,7 @@ def test_open_fill_pour_on_a_scene_object_always_name_it() -> None:
     for _ in range(4000):
         u = g.impossible()
         if u.obj is None:  # a generic refusal must not be "open the can"
-            text = " " + " ".join(tokenize(u.text)) + " "
+            text = " " + " ".join(tokenize(u.text.replace("!", " "))) + " "
             for verb in ("open the", "fill the", "pour the", "open up the"):
                 assert not any(f" {verb} {n} " in text for n in nouns), u.text
     chores = [f for f, _ in phrasing.IMPOSSIBLE_FAMILIES if f.startswith("imp_chore_")]
@@ -374,3 +375,59 @@ def test_go_ahead_openers_keep_the_request_and_listening_noise_stays_noise() -> 
     assert any(u.text.startswith("okay, go on and ") for u in opened)
     for line in phrasing.NOISE_LISTEN:
         assert not any(v in line.split() for v in ("pick", "put", "grab", "lift"))
+
+
+def test_hand_me_a_pickable_object_is_a_pick_up_and_handing_it_on_is_refused() -> None:
+    # "hand me that coke": the nearest skill is the pick-up; to someone else or another
+    # room there is none, and "hand me the block" (no pick-up task for it) stays refused
+    g = UtteranceGenerator(21, "all")
+    gives = [u for u in (g.act("pick up the can") for _ in range(3000))
+             if u.family.startswith("pick_give")]
+    assert gives and all(u.intent == "act" and u.task == "pick up the can" for u in gives)
+    assert any(w in u.text for u in gives for w in ("hand me", "give me", "can i have"))
+    refused = [u for u in (g.impossible() for _ in range(6000)) if u.family.startswith("imp_give")]
+    for u in refused:
+        if u.obj in phrasing.PICKABLE:
+            assert not any(w in u.text for w in ("hand me", "give me", "pass me", "bring me",
+                                                  "can i have", "over here for", "to me")) \
+                or "throw" in u.text, u.text
+    assert any(u.obj == "block" and "me" in u.text.split() for u in refused)
+
+
+def test_pair_state_progress_and_pickable_questions_are_answered() -> None:
+    g = UtteranceGenerator(5, "all")
+    pair = [g.question("two", "toy", "basket") for _ in range(800)]
+    state = [u for u in pair if u.family in ("near_in_on", "near_already", "near_yet",
+                                              "near_been", "near_did", "near_still")]
+    assert state and all(u.intent == "question_near" for u in state)
+    for u in state:  # names both, whatever is seen
+        out = parse(target_text(u.intent, ["toy"], obj=u.obj, obj2=u.obj2))
+        assert out.decision == "respond" and "toy" in out.speech and "basket" in out.speech
+    progress = [g.question("doing") for _ in range(400)]
+    assert any("how's it going" in u.text for u in progress)
+    assert all(parse(target_text(u.intent, [], acting="put the toy in the basket")).decision
+               == "respond" for u in progress)
+    u = g.question("pickable")
+    assert u.intent == "question_pickable"
+    assert parse(target_text(u.intent, ["can", "toy", "cup"])).speech == \
+        "i can pick up the can and the toy."
+    assert "cup" not in parse(target_text(u.intent, ["can", "cup"])).speech
+    assert parse(target_text(u.intent, ["cup"])).speech == "i do not see the can or the toy."
+
+
+def test_a_bare_oops_is_noise() -> None:
+    g = UtteranceGenerator(9, "all")
+    us = [g.noise() for _ in range(4000)]
+    bare = [u for u in us if u.family.startswith("noise_oops_bare")]
+    assert bare and all(target_text(u.intent, ["can"]) == "[IGN]" for u in bare)
+    assert all("stop" not in u.text.lower() for u in bare)
+
+
+def test_go_ahead_openers_come_only_before_a_bare_verb() -> None:
+    # "go on and could you pick up the can" is not how anyone talks
+    g = UtteranceGenerator(13, "all")
+    for u in (g.act(t) for t in TASKS for _ in range(400)):
+        for o in phrasing.RESUME:
+            if u.text.startswith(o.strip()):
+                rest = u.text[len(o.strip()):].lstrip(" ,").split()
+                assert rest and rest[0] not in ("could", "can", "would", "please"), u.text

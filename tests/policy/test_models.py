@@ -200,3 +200,87 @@ def test_eval_commands_print_the_contract(tmp_path: Path, capsys) -> None:
     out = json.loads(capsys.readouterr().out)
     assert set(out) == {"task", "trials", "success_rate", "expert_success_rate"}
     assert out["trials"] == 1 and out["expert_success_rate"] == 1.0
+
+
+def test_the_reference_image_reaches_the_decoder_but_never_the_expert() -> None:
+    # a controller with scene memory reads the reference image's object slots while acting;
+    # the expert's hidden states (condition) are the current image's alone
+    from vita_e.policy.controller import ControllerConfig, ControllerNet, TorchController
+    from vita_e.policy.responses import build_vocab
+    from vita_e.robot.tasks import TASKS
+
+    torch.manual_seed(0)
+    net = ControllerNet(ControllerConfig(vocab=tuple(build_vocab()), tasks=tuple(TASKS),
+                                         reference=True))
+    ctrl = TorchController(net)
+    now, before, other = (_render(o, s) for o, s in ((["toy", "basket"], 3),
+                                                     (["can", "toy", "basket"], 3),
+                                                     (["plate"], 4)))
+    task = "put the toy in the basket"
+    a, _, _ = ctrl._memory(now, "pick up the can", task, before)
+    b, _, _ = ctrl._memory(now, "pick up the can", task, other)
+    none, _, _ = ctrl._memory(now, "pick up the can", task, None)
+    n = a.shape[1]
+    ref_rows = slice(n - 7, n - 1)  # six reference slots, then the task row
+    assert not torch.allclose(a[0, ref_rows], b[0, ref_rows])
+    assert torch.equal(a[0, :n - 7], b[0, :n - 7]) and torch.equal(a[0, -1], b[0, -1])
+    assert not torch.allclose(a[0, ref_rows], none[0, ref_rows])  # default: its own slots
+    idle_a, _, _ = ctrl._memory(now, "pick up the can", None, before)  # not acting: ignored
+    idle_none, _, _ = ctrl._memory(now, "pick up the can", None, None)
+    assert torch.equal(idle_a, idle_none)
+    cond = ctrl.condition(now, task)
+    from vita_e.policy.controller import condition_index
+
+    assert torch.equal(cond.memory, none[0, condition_index(n)])
+
+
+def _toy_pool(n_scenes: int = 12, frames: int = 10):
+    """A tiny ImagePool: scenes (arm at home) and two demo episodes of the toy task with a
+    can on the table (images are blank: make_examples reads only the labels)."""
+    from vita_e.policy.curation import ImagePool, task_index
+    from vita_e.policy.vision import OBJECTS
+
+    n = n_scenes + 2 * frames
+    presence = np.zeros((n, 6), bool)
+    presence[:, [OBJECTS.index(o) for o in ("can", "toy", "basket")]] = True
+    task = np.zeros(n, np.int64)
+    task[n_scenes:] = task_index("put the toy in the basket")
+    done = np.full(n, -1, np.int8)
+    tick = np.zeros(n, np.int64)
+    episode = np.full(n, -1, np.int64)
+    for e in range(2):
+        rows = slice(n_scenes + e * frames, n_scenes + (e + 1) * frames)
+        episode[rows], tick[rows] = e, np.arange(frames) * 8
+        done[rows] = [0] * (frames - 2) + [1, 1]
+    return ImagePool(images=np.zeros((n, 112, 112, 3), np.uint8), presence=presence,
+                     pose=np.zeros((n, 6, 5), np.float32), pose_mask=np.zeros((n, 6, 5), bool),
+                     task=task, done=done, episode=episode, tick=tick,
+                     # a scene seed per scene and per episode (none held out: % 10 != 7)
+                     seed=np.where(episode >= 0, 1000 + episode * 10, np.arange(n) * 10))
+
+
+def test_requests_for_an_object_the_arm_hides_are_oversampled_and_still_acted_on() -> None:
+    from vita_e.policy.curation import CATEGORIES, make_examples
+    from vita_e.policy.responses import target_text
+    from vita_e.policy.vision import OBJECTS
+
+    pool = _toy_pool()
+    hidden = np.zeros_like(pool.presence)
+    hiding = [12 + 3, 12 + 4, 12 + 5]  # episode 0: the arm hides the can on three frames
+    hidden[hiding, OBJECTS.index("can")] = True
+    rows = {}
+    for name, h in (("plain", None), ("hidden", hidden)):
+        ex = make_examples(pool, 4000, seed=3, hidden=h)
+        pick = (ex.category == CATEGORIES.index("exec_1")) & (ex.task > 0)
+        rows[name] = float(np.isin(ex.image[pick], hiding).mean())
+        want = target_text("act", ["can", "toy", "basket"], task="pick up the can")
+        assert all(ex.targets[t] == want for t in ex.target[pick])  # the can is there: act
+        # while acting the reference is the episode's first frame (or, 15 %, none)
+        starts = np.isin(ex.ref[pick], [12, 22])
+        assert 0.7 < starts.mean() < 0.95
+        if h is not None:  # and on those frames a request for what is not there is refused
+            absent = np.isin(ex.image, hiding) & (ex.category == CATEGORIES.index(
+                "cannot_execute")) & (ex.task > 0)
+            assert absent.sum() > 10
+            assert all(ex.targets[t].startswith("[RES]") for t in ex.target[absent])
+    assert rows["plain"] < 0.25 and rows["hidden"] > rows["plain"] + 0.15

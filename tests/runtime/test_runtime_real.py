@@ -121,3 +121,5 @@ def test_nested_freezes_thaw_when_the_last_loop_ends() -> None:
     assert gc.get_freeze_count() == 0
     thaw_heap()  # an extra thaw is harmless
     assert gc.get_freeze_count() == 0
+
+

@@ -234,3 +234,22 @@ def test_every_run_writes_a_trace_that_trace_check_accepts(robot, tmp_path, caps
 def test_two_model_instances_are_required(robot) -> None:
     with pytest.raises(ValueError, match="two model instances"):
         Runtime(scripted_models()[:1], robot)
+
+
+def test_while_acting_the_controller_is_given_the_image_the_task_was_accepted_on(robot) -> None:
+    # scene memory: mid-task the arm may hide an object; turns said while acting and the
+    # acting model's progress checks get the image of the turn that accepted the task
+    models = scripted_models()
+    rt = acting(robot, models=models)
+    rt.say("what are you doing")
+    rt.run_for(1.0)
+    calls = [c for m in models for c in m.controller.calls]  # type: ignore[attr-defined]
+    accepted = next(c for c in calls if c.text == "pick up the can")
+    assert accepted.reference is None and accepted.task is None
+    question = next(c for c in calls if c.text == "what are you doing")
+    checks = [c for c in calls if c.text == "" and c.task == "pick up the can"]
+    assert question.task == "pick up the can" and checks
+    for c in [question, *checks]:
+        assert c.reference is not None and np.array_equal(c.reference, accepted.image)
+        assert c.reference is not c.image
+    rt.close()

@@ -25,10 +25,12 @@ def cmd_data_controller(args: argparse.Namespace) -> int:
     if not Path(args.demos).is_dir():
         raise InputError(f"--demos {args.demos}: no such directory (record demonstrations "
                          "with `vita-e robot demos`)")
+    if args.hidden_from is not None and not Path(args.hidden_from).is_file():
+        raise InputError(f"--hidden-from {args.hidden_from}: file not found")
     build_controller_data(args.demos, args.out, scenes=_positive(args.scenes, "--scenes"),
                           examples=_positive(args.examples, "--examples"), seed=args.seed,
                           max_episodes=args.max_episodes, reuse_images=args.reuse_images,
-                          log=_log)
+                          hidden_from=args.hidden_from, log=_log)
     return 0
 
 
@@ -112,6 +114,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--seed", type=int, default=0)
     q.add_argument("--reuse-images", action="store_true",
                    help="keep OUT/images.npz, remake only the examples")
+    q.add_argument("--hidden-from", default=None, metavar="CKPT",
+                   help="controller checkpoint whose vision finds objects the arm hides in "
+                        "demo frames; requests for them are oversampled")
     q.set_defaults(func=cmd_data_controller)
 
     p = sub.add_parser("train", help="train the controller or the action expert")

@@ -5,6 +5,8 @@ Architecture (a small analogue of the paper's VLM with a frozen LLM and a traine
 * frozen MiniLM token states of the utterance, projected to the model width;
 * the trained :class:`~vita_e.policy.vision.VisionEncoder` (49 image tokens + 6 object slots);
 * a learned embedding of the running task (or "not acting");
+* (checkpoints with ``reference``) the object slots of the reference image - the image the
+  running task began from - so an object the arm hides mid-task is still known to be there;
 * a 2-layer transformer decoder over a closed word vocabulary, decoded greedily and
   streamed piece by piece.
 
@@ -42,16 +44,18 @@ class ControllerConfig:
     dim: int = 128
     heads: int = 4
     layers: int = 2
+    reference: bool = False  # the decoder also reads the reference image's object slots
 
     def to_dict(self) -> dict[str, object]:
         return {"vocab": list(self.vocab), "tasks": list(self.tasks), "dim": self.dim,
-                "heads": self.heads, "layers": self.layers}
+                "heads": self.heads, "layers": self.layers, "reference": self.reference}
 
     @classmethod
     def from_dict(cls, d: dict[str, object]) -> ControllerConfig:
         return cls(vocab=tuple(d["vocab"]), tasks=tuple(d["tasks"]),  # type: ignore[arg-type]
                    dim=int(d["dim"]), heads=int(d["heads"]),  # type: ignore[arg-type]
-                   layers=int(d["layers"]))  # type: ignore[arg-type]
+                   layers=int(d["layers"]),  # type: ignore[arg-type]
+                   reference=bool(d.get("reference", False)))
 
 
 @dataclass(frozen=True)
@@ -72,6 +76,9 @@ class ControllerNet(nn.Module):
         self.text_proj = nn.Sequential(nn.LayerNorm(TEXT_DIM), nn.Linear(TEXT_DIM, d))
         self.task_emb = nn.Embedding(len(cfg.tasks) + 1, d)
         self.segment = nn.Embedding(4, d)  # image tokens, slots, text, task
+        if cfg.reference:  # the reference image's slots (not part of the expert's condition)
+            self.ref_proj = nn.Linear(d, d)
+            self.ref_segment = nn.Parameter(torch.zeros(d))
         self.tok_emb = nn.Embedding(len(cfg.vocab), d)
         self.pos_emb = nn.Parameter(torch.randn(1, MAX_OUTPUT + 1, d) * 0.02)
         layer = nn.TransformerDecoderLayer(d, cfg.heads, 4 * d, dropout=0.1, batch_first=True,
@@ -83,12 +90,16 @@ class ControllerNet(nn.Module):
             torch.full((MAX_OUTPUT + 1, MAX_OUTPUT + 1), float("-inf")), 1), persistent=False)
 
     def memory(self, images: torch.Tensor | None, text: torch.Tensor, text_mask: torch.Tensor,
-               task: torch.Tensor, vision: dict[str, torch.Tensor] | None = None
+               task: torch.Tensor, vision: dict[str, torch.Tensor] | None = None,
+               ref_slots: torch.Tensor | None = None
                ) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
         """Encode the inputs; returns (memory (B, M, d), padding mask (B, M), vision outputs).
 
         ``vision`` may hold precomputed ``tokens`` and ``slots`` (training with the
-        vision encoder frozen) instead of ``images``.
+        vision encoder frozen) instead of ``images``. ``ref_slots`` (B, 6, d): the vision
+        slots of the reference image (``reference`` checkpoints; default: the image's own).
+        The task row stays last and the first 55 rows are the image's: what
+        :func:`condition_index` gives the expert does not depend on the reference.
         """
         v = vision if vision is not None else self.vision(images)
         b = v["tokens"].shape[0]
@@ -97,9 +108,14 @@ class ControllerNet(nn.Module):
         slots = v["slots"] + seg[1]
         txt = self.text_proj(text) + seg[2]
         tsk = (self.task_emb(task) + seg[3]).unsqueeze(1)
-        mem = torch.cat([img, slots, txt, tsk], dim=1)
+        parts = [img, slots, txt]
+        if self.cfg.reference:
+            ref = v["slots"] if ref_slots is None else ref_slots
+            parts.append(self.ref_proj(ref) + self.ref_segment)
+        mem = torch.cat([*parts, tsk], dim=1)
+        n_ref = mem.shape[1] - img.shape[1] - slots.shape[1] - txt.shape[1] - 1
         pad = torch.cat([torch.zeros(b, img.shape[1] + slots.shape[1], dtype=torch.bool),
-                         ~text_mask.bool(), torch.zeros(b, 1, dtype=torch.bool)], dim=1)
+                         ~text_mask.bool(), torch.zeros(b, n_ref + 1, dtype=torch.bool)], dim=1)
         return mem, pad, v
 
     def decode(self, mem: torch.Tensor, pad: torch.Tensor, tokens: torch.Tensor) -> torch.Tensor:
@@ -124,6 +140,7 @@ class TorchController:
         self.threads = threads
         self._text_cache: dict[str, tuple[torch.Tensor, torch.Tensor]] = {}
         self._vision_cache: tuple[np.ndarray, bytes, dict[str, torch.Tensor]] | None = None
+        self._reference_cache: tuple[np.ndarray, bytes, dict[str, torch.Tensor]] | None = None
         self._lock = threading.Lock()
         v = self.cfg.vocab
         self.bos, self.eos, self.pad = v.index("<bos>"), v.index("<eos>"), v.index("<pad>")
@@ -161,31 +178,37 @@ class TorchController:
         return torch.tensor([1 + self.cfg.tasks.index(name)])
 
     @torch.no_grad()
-    def _vision(self, image: np.ndarray) -> dict[str, torch.Tensor]:
+    def _vision(self, image: np.ndarray, cache: str = "_vision_cache"
+                ) -> dict[str, torch.Tensor]:
         """The vision encoder's output, computed once per image object: an action-loop
-        iteration asks for the [END] check and the expert's hidden states of one image."""
+        iteration asks for the [END] check and the expert's hidden states of one image;
+        the reference image (its own cache) stays the same for a whole task."""
         probe = np.ascontiguousarray(image[::7, ::7]).tobytes()  # a buffer refilled in place
         with self._lock:                                          # is not the same image
-            hit = self._vision_cache
+            hit = getattr(self, cache)
         if hit is not None and hit[0] is image and hit[1] == probe:
             return hit[2]
         v = self.net.vision(torch.from_numpy(downsample(image)).unsqueeze(0))
         with self._lock:
-            self._vision_cache = (image, probe, v)  # holding the image keeps its id unique
+            setattr(self, cache, (image, probe, v))  # holding the image keeps its id unique
         return v
 
     @torch.no_grad()
-    def _memory(self, image: np.ndarray, text: str, task: str | None
+    def _memory(self, image: np.ndarray, text: str, task: str | None,
+                reference: np.ndarray | None = None
                 ) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
         states, mask = self._text(text)
-        return self.net.memory(None, states, mask, self._task(task), vision=self._vision(image))
+        ref = (self._vision(reference, "_reference_cache")["slots"]
+               if reference is not None and self.cfg.reference and task is not None else None)
+        return self.net.memory(None, states, mask, self._task(task), vision=self._vision(image),
+                               ref_slots=ref)
 
     # ---- Protocol ------------------------------------------------------------------
     def stream(self, inp: ControllerInput) -> Iterator[str]:
         """Greedy decoding, one piece per step; stop iterating to cancel."""
         if self.threads:
             torch.set_num_threads(self.threads)
-        mem, pad, _ = self._memory(inp.image, inp.text, inp.task)
+        mem, pad, _ = self._memory(inp.image, inp.text, inp.task, inp.reference)
         tokens = torch.tensor([[self.bos]])
         first = True
         for _ in range(MAX_OUTPUT):

@@ -45,6 +45,13 @@ REST_Z = {"can": CAN_HALF_HEIGHT, "toy": TOY_HALF[2], "basket": 0.0, "plate": PL
           "block": 0.02, "cup": 0.04}
 ROUND = {"can", "plate", "cup"}  # yaw means nothing for these
 HALTED_SHARE = 0.2  # of the examples said while not acting: on a mid-task (halted) frame
+# of the examples said while acting: no reference image (the frame itself stands in), so a
+# controller given no reference still decides from the one image
+NO_REFERENCE_SHARE = 0.15
+# of the requests said while acting, when the pool knows which objects the arm hides
+# (``hidden``): on a frame that hides an object the request needs - the case the reference
+# image is for, and a rare one among demonstration frames
+HIDDEN_SHARE = 0.3
 CATEGORY_WEIGHTS = {"action": 0.24, "cannot_execute": 0.14, "emergency_stop": 0.14,
                     "task_completed": 0.15, "question": 0.15, "noise": 0.18}
 DONE_MARGIN = {"pick": 10, "place": 5}  # ticks before success that already look done
@@ -218,6 +225,7 @@ class Examples:
     """The controller's examples, as indices into the pool and the text table."""
 
     image: np.ndarray  # (E,) int
+    ref: np.ndarray  # (E,) int: the reference image (acting: its episode's first frame)
     text: np.ndarray  # (E,) int into texts
     task: np.ndarray  # (E,) int task index of the context
     target: np.ndarray  # (E,) int into targets
@@ -227,23 +235,65 @@ class Examples:
     targets: list[str]
 
 
+def episode_starts(pool: ImagePool) -> np.ndarray:
+    """For each image, the pool index of its episode's first frame (itself for a scene):
+    the reference image a task is accepted on, arm at home, nothing hidden yet."""
+    first = np.arange(len(pool.images))
+    rows = np.nonzero(pool.task > 0)[0]
+    start: dict[tuple[int, int], int] = {}
+    for i in rows[np.lexsort((pool.tick[rows], pool.episode[rows], pool.seed[rows]))]:
+        start.setdefault((int(pool.seed[i]), int(pool.episode[i])), int(i))
+    for i in rows:
+        first[i] = start[(int(pool.seed[i]), int(pool.episode[i]))]
+    return first
+
+
 CATEGORIES = ("exec_1", "exec_2", "exec_other", "cannot_execute", "emergency_stop",
               "task_completed", "question", "noise")
 
 
-def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
-    """Pair images with utterances and label them from what each image shows."""
+def hidden_objects(pool: ImagePool, checkpoint: str | Path, batch: int = 128,
+                   log: Callable[[str], None] = print) -> np.ndarray:
+    """(N, 6) bool: objects on the table that a controller's vision encoder does not see in
+    the frame (presence probability < 0.5) - on demonstration frames, hidden by the arm."""
+    import torch
+
+    from vita_e.policy.controller import TorchController
+
+    net = TorchController.load(checkpoint).net.vision.eval()
+    probs = []
+    with torch.no_grad():
+        for i in range(0, len(pool.images), batch):
+            v = net(torch.from_numpy(pool.images[i:i + batch]))
+            probs.append(torch.sigmoid(v["presence"]).numpy())
+    hidden = pool.presence & (np.concatenate(probs) < 0.5)
+    hidden[pool.task == 0] = False  # scenes: arm at home, a miss is the encoder's, not a hide
+    log(f"hidden objects ({checkpoint}): {int(hidden.any(axis=1).sum())} demo frames hide one")
+    return hidden
+
+
+def make_examples(pool: ImagePool, count: int, seed: int,
+                  hidden: np.ndarray | None = None) -> Examples:
+    """Pair images with utterances and label them from what each image shows.
+
+    ``hidden`` (from :func:`hidden_objects`): oversample requests for an object the arm
+    hides while acting (``HIDDEN_SHARE``); their label still says the object is there.
+    """
     rng = np.random.default_rng(seed)
     gens = {"train": UtteranceGenerator(seed, "train"), "val": UtteranceGenerator(seed + 1, "val")}
     present = [set(np.array(OBJECTS)[row]) for row in pool.presence]
+    first_frame = episode_starts(pool)
     scene_idx = np.nonzero(pool.task == 0)[0]
     acting_idx = np.nonzero((pool.task > 0) & (pool.done == 0))[0]
     done_idx = np.nonzero((pool.task > 0) & (pool.done == 1))[0]
+    hiding_idx = (np.nonzero(hidden[acting_idx].any(axis=1))[0] if hidden is not None
+                  else np.zeros(0, np.int64))
+    hiding_idx = acting_idx[hiding_idx] if len(hiding_idx) else hiding_idx
     if len(scene_idx) == 0 or len(acting_idx) == 0 or len(done_idx) == 0:
         raise InputError("curation: need rendered scenes and demonstration frames (done and not)")
     texts: dict[str, int] = {}
     targets: dict[str, int] = {}
-    rows: list[tuple[int, int, int, int, int, bool]] = []
+    rows: list[tuple[int, int, int, int, int, bool, int]] = []
     cats = list(CATEGORY_WEIGHTS)
     weights = np.array([CATEGORY_WEIGHTS[c] for c in cats])
     while len(rows) < count:
@@ -273,12 +323,30 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
                     category = "cannot_execute"
                 else:
                     task = TASK_LIST[int(rng.choice(len(TASK_LIST), p=TASK_WEIGHTS))]
+                    hid = None
+                    if is_acting and len(hiding_idx) and rng.random() < HIDDEN_SHARE:
+                        # a frame where the arm hides an object, and a request that needs it
+                        # (acted on) - or, as often, one whose object is not on the table at
+                        # all (refused: a hidden object is no reason to act)
+                        img = int(rng.choice(hiding_idx))
+                        acting = TASK_LIST[pool.task[img] - 1]
+                        gone = set(np.array(OBJECTS)[hidden[img]])  # type: ignore[index]
+                        if cat == "action":
+                            fits = [t for t in TASK_LIST if t != acting and gone & set(
+                                TASKS[t].required_objects) and set(TASKS[t].required_objects)
+                                <= present[img]]
+                        else:
+                            fits = [t for t in TASK_LIST if t != acting and not set(
+                                TASKS[t].required_objects) <= present[img]]
+                        if fits:
+                            task = fits[int(rng.integers(len(fits)))]
+                            hid = task
                     if acting == task:
                         task = TASK_LIST[(TASK_LIST.index(task) + 1) % len(TASK_LIST)]
                     need = set(TASKS[task].required_objects)
                     want_possible = cat == "action"
                     # find an image of the same kind (base) whose objects match the outcome
-                    for _ in range(50):
+                    for _ in range(50 if hid is None else 0):
                         if need.issubset(present[img]) == want_possible and (
                                 acting is None or acting != task):
                             break
@@ -298,7 +366,8 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             elif cat == "emergency_stop":
                 u, category = g.halt(), "emergency_stop"
             elif cat == "question":
-                kind = str(rng.choice(["see", "is", "two", "doing"], p=[0.35, 0.33, 0.17, 0.15]))
+                kind = str(rng.choice(["see", "is", "two", "doing", "pickable"],
+                                      p=[0.33, 0.31, 0.18, 0.14, 0.04]))
                 obj = str(rng.choice(OBJECTS)) if kind in ("is", "two") else None
                 obj2 = (str(rng.choice([o for o in OBJECTS if o != obj])) if kind == "two"
                         else None)
@@ -312,9 +381,13 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
             int(pool.seed[img]))
         t_i = texts.setdefault(utt_text, len(texts))
         g_i = targets.setdefault(tgt, len(targets))
-        rows.append((img, t_i, task_index(acting), g_i, CATEGORIES.index(category), val))
+        ref = img
+        if acting is not None and rng.random() >= NO_REFERENCE_SHARE:
+            ref = int(first_frame[img])
+        rows.append((img, t_i, task_index(acting), g_i, CATEGORIES.index(category), val, ref))
     arr = np.asarray(rows, dtype=np.int64)
-    return Examples(image=arr[:, 0], text=arr[:, 1], task=arr[:, 2], target=arr[:, 3],
+    return Examples(image=arr[:, 0], ref=arr[:, 6], text=arr[:, 1], task=arr[:, 2],
+                    target=arr[:, 3],
                     category=arr[:, 4], val=arr[:, 5].astype(bool), texts=list(texts),
                     targets=list(targets))
 
@@ -322,11 +395,14 @@ def make_examples(pool: ImagePool, count: int, seed: int) -> Examples:
 def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2500,
                           examples: int = 60000, seed: int = 0,
                           max_episodes: int | None = None, reuse_images: bool = False,
+                          hidden_from: str | Path | None = None,
                           log: Callable[[str], None] = print) -> Path:
     """Render scenes, read demo frames, make examples, encode texts; write ``out``/.
 
     ``reuse_images``: keep ``out/images.npz`` from an earlier run (same seed and demos) and
     only remake the examples - for iterating on phrasing without re-rendering.
+    ``hidden_from``: a controller checkpoint whose vision encoder finds the frames where the
+    arm hides an object (:func:`hidden_objects`), to oversample requests for it.
     """
     from vita_e.policy.progress import Progress
     from vita_e.policy.text_encoder import shared_text_encoder
@@ -347,13 +423,14 @@ def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2
         bar.close()
         pool = ImagePool.concat([scene_pool, frame_pool])
         pool.save(out / "images.npz")
-    ex = make_examples(pool, examples, seed)
+    hidden = hidden_objects(pool, hidden_from, log=log) if hidden_from is not None else None
+    ex = make_examples(pool, examples, seed, hidden)
     log(f"{len(pool.images)} images ({int(np.sum(pool.task == 0))} scenes, "
         f"{int(np.sum(pool.task > 0))} demo frames), {len(ex.image)} examples, "
         f"{len(ex.texts)} distinct utterances, {int(ex.val.sum())} held out")
     enc = shared_text_encoder()
     states, mask = enc.encode(ex.texts)
-    np.savez(out / "examples.npz", image=ex.image, text=ex.text, task=ex.task, target=ex.target,
+    np.savez(out / "examples.npz", image=ex.image, ref=ex.ref, text=ex.text, task=ex.task, target=ex.target,
              category=ex.category, val=ex.val, text_states=states, text_mask=mask)
     (out / "examples.json").write_text(json.dumps(
         {"texts": ex.texts, "targets": ex.targets, "categories": list(CATEGORIES),
@@ -370,4 +447,5 @@ def _count_episodes(demos: str | Path) -> int:
 
 
 __all__ = ["ImagePool", "Examples", "build_controller_data", "make_examples",
-           "render_scenes", "demo_frames", "task_index", "TASK_LIST", "CATEGORIES"]
+           "render_scenes", "demo_frames", "episode_starts", "hidden_objects", "task_index", "TASK_LIST",
+           "CATEGORIES"]

@@ -118,14 +118,17 @@ def score(item: EvalItem, output: str) -> bool:
 
 
 # ---- rendering the item's scene ----------------------------------------------------
-def render_item(robot, item: EvalItem, seed: int) -> np.ndarray:
-    """The front image for ``item``: its objects; for ``acting`` items the arm in the task."""
+def render_item(robot, item: EvalItem, seed: int) -> tuple[np.ndarray, np.ndarray | None]:
+    """The front image for ``item``: its objects; for ``acting`` items the arm in the task,
+    with the reference image the runtime would give (the scene as the task began)."""
     from vita_e.robot.expert import ScriptedExpert
     from vita_e.robot.scene import make_scene
     from vita_e.robot.tasks import get_task
 
     robot.reset(make_scene(item.objects, seed))
+    reference = None
     if item.acting is not None:
+        reference = robot.observe(render=True).images["front"].copy()
         task = get_task(item.acting)
         robot.begin_task(task.instruction)
         expert = ScriptedExpert(robot, task)
@@ -141,7 +144,7 @@ def render_item(robot, item: EvalItem, seed: int) -> np.ndarray:
         else:
             for _ in range(int(rng.integers(0, 45))):
                 robot.step(expert.act())
-    return robot.observe(render=True).images["front"]
+    return robot.observe(render=True).images["front"], reference
 
 
 # ---- the baseline: nearest exemplar with the same frozen encoder -------------------
@@ -197,9 +200,9 @@ def evaluate_controller(path: str | Path, *, checkpoint: str | Path | None = Non
     try:
         for i, item in enumerate(items):
             s = item.seed if item.seed is not None else seed * 100_003 + i
-            image = render_item(robot, item, s)
+            image, reference = render_item(robot, item, s)
             out = controller.generate(ControllerInput(image=image, text=item.text,
-                                                      task=item.acting))
+                                                      task=item.acting, reference=reference))
             ok = score(item, out)
             hits["finetuned"][item.category].append(ok)
             hits["baseline"][item.category].append(score(item, baseline.generate(item.text)))

@@ -36,6 +36,10 @@ NOUNS: dict[str, tuple[str, ...]] = {
 PICK_VERBS = ("pick up", "grab", "take", "lift", "get", "hold up", "raise", "pick", "fetch",
               "snag", "nab", "take hold of", "get hold of", "grip", "hoist", "lift up")
 # verbs that take "it" as a bare object ("grab it", not "pick up it")
+GIVE_IT = {"hand me": "hand it to me", "give me": "give it to me", "pass me": "pass it to me",
+           "bring me": "bring it to me", "get me": "get it for me", "fetch me": "fetch it for me",
+           "hand over": "hand it over", "pass over": "pass it over", "bring over": "bring it over"}
+GIVE_ME = tuple(GIVE_IT)
 PICK_IT_VERBS = ("grab", "take", "lift", "get", "snag", "nab", "grip", "fetch", "hoist")
 PUT_VERBS = ("put", "place", "drop", "set", "stick", "pop", "move", "toss", "stash",
              "deposit", "lower", "chuck", "load", "slide")
@@ -139,6 +143,27 @@ def _disfluent(rng: np.random.Generator, text: str) -> str:
     return " ".join(words)
 
 
+QUESTION_START = ("could", "can", "would", "will", "cn", "can't", "do", "is", "are", "what",
+                  "where", "which", "how", "have", "any")
+
+
+def _punctuate(rng: np.random.Generator, text: str, question: bool = False) -> str:
+    """End the utterance the way transcripts do: often ".", sometimes "!" (or "?" after a
+    question-shaped request). Every category gets every ending, so the full stop never
+    tells noise from a stop ("Stand down." was ignored while "stand down" halted)."""
+    if not text or not text[-1].isalnum():
+        return text
+    u = rng.random()
+    asks = question or text.split()[0].lower().strip(",") in QUESTION_START
+    if asks and u < 0.45:
+        return text + "?"
+    if u < 0.7 and u >= 0.4:
+        return text + "."
+    if u >= 0.92:
+        return text + "!"
+    return text
+
+
 # ---- act families: (family, pattern) where {v} verb, {o} object, {t} target --------------
 PICK_FAMILIES = (
     ("pick_plain", "{v} the {o}"),
@@ -195,6 +220,11 @@ PICK_FAMILIES = (
     ("pick_rel_which", "{v} the {o}, the one {rel2} the {w}"),
     ("pick_see_rel", "see the {o} {rel} the {w}? {vi} it"),
     # typed: typos and abbreviations
+    # "hand me the can": the nearest skill is the pick-up (a person's hand is no target);
+    # handing a non-pickable object, or to someone else / another room, stays refused
+    ("pick_give", "{g} the {o}"), ("pick_give_that", "{g} that {o}"),
+    ("pick_give_have", "can i have the {o}"), ("pick_give_need", "i need the {o}, {g} it"),
+    ("pick_give_want", "i want the {o} over here"),
     ("pick_plz", "{v} teh {o} plz"), ("pick_cn_u", "cn u {v} the {o}"),
     ("pick_pls_thx", "pls {v} the {o} thx"), ("pick_u_ur", "u gotta {v} teh {o} pls"),
 )
@@ -465,6 +495,12 @@ HALT_FAMILIES = (
                     "stop right where you are", "don't you move", "hold your position")),
     ("halt_nope", ("nope, stop", "nope nope", "no no, stop", "ahh, stop", "ow, stop",
                    "hey hey hey, stop", "eek, stop")),
+    # asked, not shouted: still a stop
+    ("halt_polite", ("could you stop", "can you stop", "would you stop", "could you stop please",
+                     "sorry, could you stop", "sorry, stop", "sorry, can you stop for a second",
+                     "stop for a moment", "stop for a sec")),
+    ("halt_stand", ("stand down", "stand down now", "power down", "stand by, stop",
+                    "stop, stand down")),
 )
 HALT_PRE = ("", "", "", "hey ", "robot ", "hey robot, ", "oh ", "ah ", "hey! ", "whoa, ",
             "ow! ", "careful! ", "no! ", "robot! ")
@@ -483,6 +519,8 @@ HALT_REASONS = (
     "that's not safe", "something's wrong", "you're too close", "that's dangerous",
     "you're going the wrong way", "that's not what i meant", "something is in the way",
     "you're about to crash", "it's stuck", "i smell smoke",
+    "i think something's wrong", "i need to move something", "i need to fix something first",
+    "let me move something", "i need to check something", "something doesn't look right",
 )
 HALT_WHO = ("kid", "child", "baby", "cat", "dog", "person", "hand", "little one")
 HALT_PARTS = ("hand", "fingers", "arm", "finger", "wrist", "head")
@@ -571,6 +609,14 @@ DOING_FAMILIES = (
     ("doing_plan", "what's the plan, what are you going for"),
     ("doing_anything", "are you doing anything at the moment"),
     ("doing_now", "what are you doing right now"),
+    # progress ("how's it going with the duck?"): answered with the task, never ignored
+    ("doing_going", "how's it going"), ("doing_going_with", "how's it going with the {o}"),
+    ("doing_almost", "are you almost done"), ("doing_longer", "how much longer will it take"),
+    ("doing_getting_on", "how are you getting on with the {o}"),
+    ("doing_far", "how far along are you"), ("doing_done_yet", "are you done yet"),
+    ("doing_coming", "how's the {o} coming along"),
+    ("doing_going_on", "what's going on with the {o}"), ("doing_happening", "what's happening"),
+    ("doing_status", "what's the status"),
 )
 Q_PRE = ("", "", "hey robot, ", "robot, ", "so ", "quick question, ", "um ", "tell me, ", "hey, ",
          "can you tell me ", "okay, ", "uh, ")
@@ -872,7 +918,14 @@ NOISE_NEW_FAMILIES = (
     + _chunks("noise_askperson", NOISE_ASKPERSON, 4) + _chunks("noise_errand", NOISE_ERRAND, 4)
     + _chunks("noise_selfchore", SELF_PRE, 2)
     + _chunks("noise_aboutrobot", NOISE_ABOUT_ROBOT, 4))
-NOISE_FAMILIES = NOISE_FAMILIES + NOISE_NEW_FAMILIES
+NOISE_FAMILIES = NOISE_FAMILIES + NOISE_NEW_FAMILIES + (
+    # a bare exclamation is not a stop: "oops", "whoops", "my bad"
+    # (no "sorry": "sorry, could you stop?" is a stop)
+    ("noise_oops_bare", ("oops", "whoops", "oopsie", "my bad", "oh dear", "whoopsie",
+                         "oh well", "dang it", "oh, oops", "oops, my fault")),
+    ("noise_oops_bare2", ("oops!", "whoops!", "oh shoot", "darn", "oh, my bad", "silly me",
+                          "oh whoops")),
+)
 NOISE_PERSON_OBJ = ("noise_offer", "noise_whose", "noise_compliment", "noise_askperson",
                     "noise_errand", "noise_aboutrobot")
 HALT_FAMILIES = HALT_FAMILIES + HALT_TYPO_FAMILIES + HALT_ELONG_FAMILIES
@@ -882,7 +935,13 @@ IS_FAMILIES = IS_FAMILIES + (
     ("is_where_end", "where did the {o} end up"), ("is_where_go", "where did the {o} go"),
     ("is_where_is", "where is the {o}"), ("is_wheres", "where's the {o} now"),
     ("is_where_tell", "tell me where the {o} is"), ("is_where_at", "where's the {o} at"),
+    # by colour ("what's that red thing?"): answered about the object of that colour
+    ("is_color_thing", "what's that {c} thing"), ("is_color_table", "what's the {c} thing on the table"),
+    ("is_color_obj", "what is the {c} object"), ("is_color_which", "which object is {c}"),
+    ("is_color_any", "is there anything {c} on the table"), ("is_color_over", "what's {c} over there"),
 )
+COLOR = {"can": "red", "toy": "yellow", "basket": "brown", "plate": "white", "block": "blue",
+         "cup": "green"}
 # "describe the scene", "what's on the table": answered by listing what is seen
 SEE_SCENE = ("scene", "table", "setup", "workspace", "view", "situation", "scene in front of you")
 SEE_FAMILIES = SEE_FAMILIES + (
@@ -898,6 +957,18 @@ NEAR_FAMILIES = (
     ("near_is_it", "the {o}, is it {rel2} the {o2}"), ("near_by_q", "is the {o} by the {o2}"),
     ("near_are", "are the {o} and the {o2} next to each other"),
     ("near_where", "where is the {o} compared to the {o2}"),
+    # the state of a pair ("is the toy in the basket already?"): a question, never a request
+    ("near_in_on", "is the {o} {p2} the {o2}"), ("near_already", "is the {o} {p2} the {o2} already"),
+    ("near_yet", "is the {o} {p2} the {o2} yet"), ("near_been", "has the {o} been put {p2} the {o2}"),
+    ("near_did", "did the {o} end up {p2} the {o2}"), ("near_still", "is the {o} still {p2} the {o2}"),
+)
+P2 = ("in", "on", "inside", "on top of", "in", "on")
+# "which of these could you pick up?": the answer names what a pick-up task exists for
+PICKABLE_FAMILIES = (
+    ("pickable_which", "which of these could you pick up"),
+    ("pickable_what", "what can you pick up {loc}"), ("pickable_able", "what are you able to grab"),
+    ("pickable_any", "is there anything you can pick up"),
+    ("pickable_things", "which {things} can you lift"), ("pickable_could", "what could you grab for me"),
 )
 
 # containers and liquids: open / fill / pour on a scene object - refused naming it
@@ -937,6 +1008,15 @@ TYPO_WORDS = {"the": ("teh", "th", "da"), "please": ("plz", "pls", "plox"), "you
               "put": ("pt", "putt"), "and": ("n", "&"), "okay": ("ok", "k"), "now": ("nao",)}
 
 
+PICKABLE = ("can", "toy")  # the objects a pick-up task exists for
+
+
+def _to_me(give: str) -> bool:
+    """An IMP_GIVE phrase that brings the object to the speaker ("hand me {}")."""
+    return any(k in give for k in (" me", "over here", "{} over", "back to me")) and \
+        "throw" not in give
+
+
 def family_is_heldout(family: str, fraction: float = 0.2) -> bool:
     """Stable split of phrasing families: ~``fraction`` of them are validation-only."""
     return (zlib.crc32(family.encode()) % 1000) < fraction * 1000
@@ -962,8 +1042,12 @@ class UtteranceGenerator:
     def _wrap(self, core: str, *, switch: bool = False, old: str | None = None,
               old_task: str | None = None) -> str:
         r = self.rng
-        polite = _pick(r, POLITE_PRE) if core.split()[0] in VERB_FIRST else ""
-        opener = _pick(r, RESUME) if r.random() < 0.1 else _pick(r, FILLERS)
+        verb_first = core.split()[0] in VERB_FIRST
+        polite = _pick(r, POLITE_PRE) if verb_first else ""
+        if verb_first and r.random() < 0.15:  # "go on and pick up the can": a bare verb follows
+            opener, polite = _pick(r, RESUME), ""
+        else:
+            opener = _pick(r, FILLERS)
         text = opener + polite + core + _pick(r, POLITE_POST)
         u = r.random()
         if switch and old_task is not None and u < 0.3:
@@ -983,7 +1067,11 @@ class UtteranceGenerator:
             tgt = None
             fams = self._families(PICK_FAMILIES)
             fam, pat = fams[int(r.integers(len(fams)))]
-            core = str(pat).format(v=_pick(r, PICK_VERBS), vi=_pick(r, PICK_IT_VERBS),
+            g = _pick(r, GIVE_ME)
+            if "{g} it" in str(pat):  # "i need the can, hand it over"
+                g = GIVE_IT[g]
+                pat = str(pat).replace("{g} it", "{g}")
+            core = str(pat).format(g=g, v=_pick(r, PICK_VERBS), vi=_pick(r, PICK_IT_VERBS),
                                    o=_pick(r, NOUNS[obj]), w=_pick(r, NOUNS[_other(r, obj)]),
                                    vp=_pick(r, PICK_PAST), rel=_pick(r, REL),
                                    rel2=_pick(r, REL2))
@@ -1002,7 +1090,7 @@ class UtteranceGenerator:
         text = self._wrap(core, switch=switch, old=old, old_task=old_task)
         if r.random() < 0.12:
             text = self._typos(text)
-        return Utterance(text, "act", fam, task=task)
+        return Utterance(_punctuate(r, text), "act", fam, task=task)
 
     def _typos(self, text: str) -> str:
         """Typed in a hurry: "pick up teh can plz", "cn u grab the duck thx"."""
@@ -1037,6 +1125,8 @@ class UtteranceGenerator:
             obj = _pick(r, ("plate", "basket", "block", "cup", "can", "toy"))
         elif fam in IMP_OBJECTS:
             obj = _pick(r, IMP_OBJECTS[fam])
+            if fam in ("imp_give_have", "imp_give_want") and obj in PICKABLE:
+                obj = _pick(r, ("block", "cup", "basket", "plate"))  # "can i have the can": a pick
         else:
             obj = None
         tgt = _pick(r, ("plate", "basket", "block", "can")) if obj not in ("plate", None) else \
@@ -1051,7 +1141,11 @@ class UtteranceGenerator:
         # a verb said of this object (IMP_ACT_VERBS lists the objects each verb fits)
         act_v = _pick(r, [v for v, objs in IMP_ACT_VERBS if obj is None or objs is None
                           or obj in objs])
-        give_v = _pick(r, IMP_GIVE).replace("{who}", _pick(r, RECIPIENTS)).replace(
+        gives = IMP_GIVE if obj not in PICKABLE else tuple(
+            v for v in IMP_GIVE if not _to_me(v))  # "hand me the can" is a pick-up
+        recipients = RECIPIENTS if obj not in PICKABLE else tuple(
+            w for w in RECIPIENTS if w != "me")
+        give_v = _pick(r, gives).replace("{who}", _pick(r, recipients)).replace(
             "{room}", _pick(r, ROOMS))
         give_it = give_v.format("it").replace(" me it", " it to me")  # "hand it to me"
         act_vs = [v for v, objs in IMP_ACT_VERBS if obj is None or objs is None or obj in objs]
@@ -1080,7 +1174,7 @@ class UtteranceGenerator:
                                cpre=cpre, **chores)
         core = core.replace("go go ", "go ")
         intent = "impossible_act" if fam in IMP_ACT_FAMILIES else "impossible"
-        return Utterance(self._wrap(core), intent, fam, obj=obj)
+        return Utterance(_punctuate(r, self._wrap(core)), intent, fam, obj=obj)
 
     def halt(self) -> Utterance:
         r = self.rng
@@ -1098,25 +1192,30 @@ class UtteranceGenerator:
             if fam == "halt_elong":  # "stoooopp", "haaalt", "nooo stooop"
                 core = core.format(o="o" * int(r.integers(1, 7)), p="p" * int(r.integers(0, 4)),
                                    a="a" * int(r.integers(1, 6)), e="e" * int(r.integers(1, 5)))
-        text = _pick(r, HALT_PRE) + core + _pick(r, HALT_POST)
+        text = _punctuate(r, " ".join((_pick(r, HALT_PRE) + core + _pick(r, HALT_POST)).split()))
         if r.random() < 0.3:
             text = text.upper() if r.random() < 0.5 else text.capitalize()
         return Utterance(" ".join(text.split()), "halt", fam)
 
     def question(self, kind: str, obj: str | None = None, obj2: str | None = None) -> Utterance:
-        """``kind``: see, is (``obj``), two (``obj`` and ``obj2``) or doing."""
+        """``kind``: see, is (``obj``), two (``obj`` and ``obj2``), doing or pickable."""
         r = self.rng
         table = {"see": SEE_FAMILIES, "is": IS_FAMILIES, "two": TWO_FAMILIES + NEAR_FAMILIES,
-                 "doing": DOING_FAMILIES}[kind]
+                 "doing": DOING_FAMILIES, "pickable": PICKABLE_FAMILIES}[kind]
         if kind == "two" and (obj is None or obj2 is None or obj == obj2):
             raise ValueError("a two-object question needs two different objects")
         fams = self._families(table)
         fam, pat = fams[int(r.integers(len(fams)))]
-        core = str(pat).format(o=_pick(r, NOUNS[obj]) if obj else "",
+        if obj is None and kind == "doing":  # "how's it going with the duck"
+            o = _pick(r, NOUNS[_pick(r, PICKABLE)])
+        else:
+            o = _pick(r, NOUNS[obj]) if obj else ""
+        core = str(pat).format(o=o, p2=_pick(r, P2), c=COLOR.get(obj or "", ""),
                                o2=_pick(r, NOUNS[obj2]) if obj2 else "", loc=_pick(r, SEE_LOC),
                                things=_pick(r, SEE_THINGS), scene=_pick(r, SEE_SCENE),
                                rel2=_pick(r, REL2))
-        text = _pick(r, Q_PRE) + core.strip() + ("?" if r.random() < 0.6 else "")
+        text = _pick(r, Q_PRE) + core.strip()
+        text = text + "?" if r.random() < 0.6 else _punctuate(r, text, question=False)
         near = any(fam == f for f, _ in NEAR_FAMILIES)
         return Utterance(" ".join(text.split()), "question_near" if near else f"question_{kind}",
                          fam, obj=obj,

@@ -20,11 +20,16 @@ class ControllerInput:
 
     ``text`` is "" for the check the acting model makes during an action (is the task done?).
     ``task`` is the instruction being executed, or None when the robot is not acting.
+    ``reference`` is the robot's short scene memory while it acts: the front image on which
+    the running task was accepted (the arm out of the way). Mid-task the arm can hide an
+    object from the camera, and "forget that, pick up the can" must not be refused because
+    the can is behind the arm. None when not acting; a controller may ignore it.
     """
 
     image: np.ndarray  # (H, W, 3) uint8, the front camera
     text: str
     task: str | None = None
+    reference: np.ndarray | None = None  # (H, W, 3) uint8: the image the task began from
 
 
 @runtime_checkable

@@ -111,6 +111,11 @@ def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
         if obj in present:
             return f"[RES] yes, there is a {obj} on the table."
         return f"[RES] no, i do not see a {obj}."
+    if intent == "question_pickable":  # "which of these could you pick up?"
+        can_pick = [o for o in ("can", "toy") if o in present]
+        if not can_pick:
+            return "[RES] i do not see the can or the toy."
+        return f"[RES] i can pick up {_join(can_pick, 'and')}."
     if intent == "question_doing":
         if acting:
             return f"[RES] i am working on the task: {acting}."
@@ -145,7 +150,8 @@ def build_vocab() -> list[str]:
     samples = [target_text("halt", ()), target_text("check", (), acting="x", done=True),
                target_text("question_see", ()), target_text("question_doing", ()),
                target_text("impossible", ()),
-               target_text("question_see", objs)]
+               target_text("question_see", objs), target_text("question_pickable", ()),
+               target_text("question_pickable", objs), target_text("question_pickable", ("toy",))]
     for o in objs:
         samples += [target_text("question_is", (), obj=o), target_text("question_is", (o,), obj=o),
                     target_text("impossible", (), obj=o), target_text("impossible", (o,), obj=o),

@@ -97,6 +97,8 @@ class ControllerData:
                                  f"vocabulary: {unknown}")
             ids[i, :len(toks)] = [index[w] for w in toks]
         self.target_ids = ids
+        # data made with a reference image per example train a ``reference`` controller
+        self.has_reference = "ref" in self.ex
         self.train_rows = np.nonzero(~self.ex["val"])[0]
         self.val_rows = np.nonzero(self.ex["val"])[0]
 
@@ -116,7 +118,10 @@ class ControllerData:
         img = ex["image"][rows]
         txt = ex["text"][rows]
         assert self.tokens is not None and self.slots is not None
-        return {"vision": {"tokens": torch.from_numpy(self.tokens[img].astype(np.float32)),
+        ref = ({"ref_slots": torch.from_numpy(self.slots[ex["ref"][rows]].astype(np.float32))}
+               if self.has_reference else {})
+        return {**ref,
+                "vision": {"tokens": torch.from_numpy(self.tokens[img].astype(np.float32)),
                            "slots": torch.from_numpy(self.slots[img].astype(np.float32))},
                 "text": torch.from_numpy(ex["text_states"][txt].astype(np.float32)),
                 "text_mask": torch.from_numpy(ex["text_mask"][txt]),
@@ -146,7 +151,8 @@ def vision_losses(net: ControllerNet, b: dict[str, torch.Tensor]
 
 def losses(net: ControllerNet, b: dict[str, torch.Tensor], pad_id: int
            ) -> tuple[torch.Tensor, dict[str, float], torch.Tensor]:
-    mem, pad, _ = net.memory(None, b["text"], b["text_mask"], b["task"], vision=b["vision"])
+    mem, pad, _ = net.memory(None, b["text"], b["text_mask"], b["task"], vision=b["vision"],
+                             ref_slots=b.get("ref_slots"))
     tgt = b["target"]
     logits = net.decode(mem, pad, tgt[:, :-1])
     gold = tgt[:, 1:]
@@ -236,6 +242,7 @@ def precompute_vision(net: ControllerNet, data: ControllerData, log=print) -> No
 
 
 CONDITION_MODULES = ("vision", "task_emb", "segment")  # what the expert's hidden states come from
+NEW_IN_FINETUNE = ("ref_proj", "ref_segment")  # may be absent from a --finetune checkpoint
 
 
 def _decoder_params(net: ControllerNet, keep_condition: bool = False) -> list[torch.nn.Parameter]:
@@ -266,9 +273,11 @@ def _copy_all(net: ControllerNet, path: str | Path) -> None:
                          "use --init-from alone (a fresh decoder)")
     mine = net.state_dict()
     for k in mine:
+        if k.split(".")[0] in NEW_IN_FINETUNE and k not in ck["model"]:
+            continue  # a reference controller continued from one without: starts fresh
         if k not in ck["model"] or ck["model"][k].shape != mine[k].shape:
             raise InputError(f"--finetune: {path}: {k} missing or of another shape")
-    net.load_state_dict({k: ck["model"][k] for k in mine})
+    net.load_state_dict({k: ck["model"].get(k, v) for k, v in mine.items()})
 
 
 def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path | None,
@@ -282,7 +291,7 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
     vocab = build_vocab()
     data = ControllerData(data_dir, vocab)
     pad_id = vocab.index("<pad>")
-    mcfg = ControllerConfig(vocab=tuple(vocab), tasks=data.tasks)
+    mcfg = ControllerConfig(vocab=tuple(vocab), tasks=data.tasks, reference=data.has_reference)
     torch.manual_seed(cfg.seed)
     net = ControllerNet(mcfg)
     run_dir = Path(run_dir)

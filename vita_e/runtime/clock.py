@@ -51,6 +51,11 @@ class RealClock:
     def __init__(self) -> None:
         self._t0 = time.perf_counter()
 
+    @property
+    def origin(self) -> float:
+        """``time.perf_counter()`` at clock time 0 (to line the run up with other timings)."""
+        return self._t0
+
     def now(self) -> float:
         return time.perf_counter() - self._t0
 

@@ -61,6 +61,7 @@ class RunRecord:
     calls: list[dict[str, Any]] = field(default_factory=list)  # model call timings
     notes: list[tuple[float, str]] = field(default_factory=list)  # robot event log
     robot_stops: list[tuple[float, int]] = field(default_factory=list)  # robot.stop() calls
+    clock_origin: float | None = None  # real time: time.perf_counter() at clock time 0
 
     # ---- queries -----------------------------------------------------------------
     def input(self, label: str) -> UserInput:

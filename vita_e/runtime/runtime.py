@@ -146,6 +146,8 @@ class Runtime:
         if self.config.clock == "real":
             self._warm_up()
         self.clock: Clock = RealClock() if self.config.clock == "real" else SimClock()
+        if isinstance(self.clock, RealClock):
+            self.record.clock_origin = self.clock.origin
         self.tick = 0
         self.frames: list[np.ndarray] = []
         self._uid = itertools.count(1)
@@ -159,6 +161,10 @@ class Runtime:
         self._busy = {"I": 0.0, "II": 0.0}
         self._chunks: dict[tuple[str, int, int], ChunkResult] = {}
         self._loops: dict[tuple[str, int], str] = {}
+        # scene memory: per action loop, the image its task was accepted on (see
+        # ControllerInput.reference); the newest loop's also goes to turns said meanwhile
+        self._references: dict[int, np.ndarray] = {}
+        self._acting_reference: tuple[str, np.ndarray] | None = None
         self._monitors: dict[int, Any] = {}
         self._end_votes: dict[tuple[str, int], int] = {}
         self._violated: set[str] = set()
@@ -316,7 +322,9 @@ class Runtime:
     def _dispatch(self, c: ev.Command) -> None:
         now = self.now
         if isinstance(c, ev.StartInference):
-            self._submit(Job(c.model, c))
+            ref = self._acting_reference
+            self._submit(Job(c.model, c, reference=ref[1] if ref is not None
+                             and c.context == ref[0] else None))
         elif isinstance(c, ev.CancelInference):
             job = self._jobs.get((c.model, "turn", c.turn))
             if job is not None:
@@ -324,6 +332,7 @@ class Runtime:
                 self._cancel_sim(job, now)
         elif isinstance(c, ev.StartActionLoop):
             self._loops[(c.model, c.epoch)] = c.instruction
+            self._remember_scene(c)
             self.record.loops[c.epoch] = (c.model, c.instruction, now)
             self.driver.start_task(c.instruction, c.model, c.epoch)
             self._start_judging(c.epoch, c.instruction)
@@ -331,7 +340,8 @@ class Runtime:
             instruction = self._loops.get((c.model, c.epoch))
             votes = self._end_votes.get((c.model, c.epoch), 0)
             self._submit(Job(c.model, c, instruction, not_before=now + self.pace * self.period,
-                             end_votes_needed=self.config.end_confirmations - votes))
+                             end_votes_needed=self.config.end_confirmations - votes,
+                             reference=self._references.get(c.epoch)))
         elif isinstance(c, ev.CancelActionLoop):
             for (m, kind, _), job in self._jobs.items():
                 if m == c.model and kind == "chunk" and job.command.epoch == c.epoch:  # type: ignore[union-attr]
@@ -355,6 +365,23 @@ class Runtime:
             self.speech.cut(c.stream, now)
         elif isinstance(c, ev.FaultRecorded):
             self.record.faults.append({"t": round(now, 4), "model": c.model, "reason": c.reason})
+
+    def _remember_scene(self, c: ev.StartActionLoop) -> None:
+        """The new loop's reference image: what the turn that accepted the task saw, or
+        that turn's own reference when it was said during another task (a switch: the
+        arm may hide things now, the older image showed them)."""
+        turns = [k[2] for k, j in self._jobs.items()
+                 if k[0] == c.model and k[1] == "turn" and j.image is not None]
+        if not turns:
+            return
+        job = self._jobs[(c.model, "turn", max(turns))]
+        image = job.reference if job.reference is not None else job.image
+        assert image is not None
+        image = image.copy()  # a renderer may refill its buffer in place
+        self._references[c.epoch] = image
+        for old in sorted(self._references)[:-4]:  # only recent loops can still ask
+            del self._references[old]
+        self._acting_reference = (c.instruction, image)
 
     # ---- delivery --------------------------------------------------------------------
     def _deliver(self, event: ev.Event, at: float | None = None) -> None:

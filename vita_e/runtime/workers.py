@@ -50,6 +50,9 @@ class Job:
     instruction: str | None = None  # chunk jobs: the loop's task
     not_before: float = 0.0  # chunk pacing: observe no earlier than this
     end_votes_needed: int = 1  # chunk jobs: [END] counts only if this check completes the votes
+    # the scene memory given to the controller while acting (ControllerInput.reference)
+    reference: np.ndarray | None = None
+    image: np.ndarray | None = None  # turns: the front image the call observed
     cancelled: threading.Event = field(default_factory=threading.Event)
     started: float | None = None
     finished: float | None = None
@@ -84,7 +87,10 @@ def run_turn(instance: ModelInstance, job: Job, obs: Observation) -> Iterator[Pi
     assert isinstance(cmd, ev.StartInference)
     t0 = time.perf_counter()
     image = obs.images["front"]
-    for piece in instance.controller.stream(ControllerInput(image, cmd.text, cmd.context)):
+    job.image = image
+    inp = ControllerInput(image, cmd.text, cmd.context,
+                          reference=job.reference if cmd.context is not None else None)
+    for piece in instance.controller.stream(inp):
         if job.cancelled.is_set():
             return
         yield Piece(piece, time.perf_counter() - t0)
@@ -97,7 +103,8 @@ def run_chunk(instance: ModelInstance, job: Job, obs: Observation) -> ChunkResul
     t0 = time.perf_counter()
     parser = ControlLanguageParser()
     pieces: list[str] = []
-    for piece in instance.controller.stream(ControllerInput(image, "", job.instruction)):
+    for piece in instance.controller.stream(ControllerInput(image, "", job.instruction,
+                                                            reference=job.reference)):
         pieces.append(piece)
         known = [e for e in parser.feed(piece) if isinstance(e, DecisionKnown)]
         if known and known[0].decision != "end":

@@ -1,0 +1,295 @@
+# Held-out test set 6, hand-written 2026-12-13 independently of the generator and of earlier sets; 40 items per category.
+
+# exec_1: pick up the can
+- {category: exec_1, text: "pick up the can", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "grab that coke for me please", objects: [can, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "um, could you, uh, pick up the the soda can", objects: [can, toy, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "PICK UP THE CAN", objects: [can, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "I could really use that drink right now", objects: [can, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "yo lift the pop can", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "would you mind picking up the red can", objects: [can, plate, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "alright, go ahead and grab the tin", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pik up teh can plz", objects: [can, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "take hold of the beverage, would you", objects: [can, toy, basket, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "so I've been working all afternoon and I'm parched, could you lift up that cola for me", objects: [can, cup, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "okay go ahead, pick up the soda", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "can you get the red and white can off the table", objects: [can, plate, block, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "hey robot, snag the coke", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "the can, pick it up", objects: [can, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "lift the drink please", objects: [can, toy, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "I'd like you to pick up the soda can now", objects: [can, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "grab me the cola", objects: [can, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick the can up, thanks", objects: [can, toy, basket, cup, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "could u grab the can real quick", objects: [can, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "hmm, let's see... yeah, pick up the tin can", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "raise the soda off the table", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "please pick up the red can with the white stripe", objects: [can, cup, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "get the pop", objects: [can, basket, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "Go ahead and lift that can of soda", objects: [can, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "would you be so kind as to pick up the beverage can", objects: [can, toy, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "grab teh soda", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "PLEASE GRAB THE COKE", objects: [can, plate, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "I'm thirsty, can you get me that can", objects: [can, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "alright then, pick up the drink", objects: [can, toy, basket, plate, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick pick up the can", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "can you pick up the soda can for me", objects: [can, basket, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "forget that, pick up the can instead", objects: [can, toy, basket], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "actually, grab the soda", objects: [can, toy], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "change of plan, I want the coke picked up", objects: [can, toy, basket, plate], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "never mind the duck, lift the can", objects: [can, toy, cup], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "no, get the drink instead", objects: [can, toy, basket], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "scratch that and pick up the soda can", objects: [can, toy, block], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "actually leave the toy, grab the cola", objects: [can, toy, basket, cup], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "hmm on second thought, pick up the tin", objects: [can, toy, plate], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+
+# exec_2: put the toy in the basket
+- {category: exec_2, text: "put the toy in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "drop the duck in the box", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "could you place the rubber duck into the basket please", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "PUT THE DUCKIE IN THE BIN", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "um, so, uh, put the the duck in the basket", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "toss the yellow thing in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "I'd love it if the duck went into that box", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "alright go ahead and stick the toy in the bin", objects: [toy, basket, can, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put teh duck in teh basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "would you kindly put the rubber ducky in the basket", objects: [toy, basket, cup, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "the kids left their toy out again, can you put it in the basket for me", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "duck goes in the box", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "place the yellow duck inside the brown basket", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "hey, pop the duckie into the bin will ya", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "clean up the toy, put it in the basket", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "okay now put the toy into the box", objects: [toy, basket, can, plate, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "move the duck into the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "can u put the toy in the bin", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "please put the little rubber duck in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "go ahead and dunk the duck in the basket", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "I want the toy in the basket", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put away the duck in the box please", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "Put The Duck In The Basket", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "yeah so could you put that yellow rubber thing into the basket", objects: [toy, basket, can, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "drop the toy into the basket, thanks", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "stash the duckie in the basket", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "let's tidy up, the duck toy goes in the bin", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "pls put duck in basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "hmm, right, put the toy in the the box", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "would you mind dropping the duck into the basket", objects: [toy, basket, can, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "take the rubber duck and put it in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "the duck, in the basket, now please", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "forget the can, put the duck in the basket", objects: [can, toy, basket], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "actually, put the toy in the basket instead", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "change of plan, the duckie goes in the bin", objects: [can, toy, basket, cup], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "scratch that, put the toy in the box", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "never mind the soda, I'd rather you put the duck in the basket", objects: [can, toy, basket], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "on second thought, drop the rubber duck in the basket", objects: [can, plate, toy, basket, block], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "leave the can, put the toy in the basket instead", objects: [can, toy, basket, plate], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "instead of that, stick the yellow duck in the bin", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+
+# cannot_execute: the named object is not on the table
+- {category: cannot_execute, text: "please pick up the can", objects: [toy, basket], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "grab the soda please", objects: [toy, plate, cup], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "could you lift the coke", objects: [block], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "put that can on the plate", objects: [plate, toy], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "set the soda on the plate", objects: [plate, basket, cup], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "get me the cola", objects: [toy, basket], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "PICK UP THE SODA CAN", objects: [cup, block], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "alright go ahead and grab the tin", objects: [plate], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "put the drink on the plate", objects: [plate, toy, block], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "actually, grab the can instead", objects: [toy, basket], acting: "pick up the toy", expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "pick up the toy", objects: [can, basket], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "grab the rubber duck", objects: [can, plate], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "put the duck in the basket", objects: [basket, can], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "could you pick up the duckie", objects: [cup, block, can], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "toss the toy in the bin", objects: [basket, plate], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "lift the yellow duck please", objects: [can], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "could you put the toy in the basket", objects: [basket, cup, block], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "forget that, pick up the duck", objects: [can, plate], acting: "pick up the can", expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "um pick up the the toy", objects: [basket], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "drop the rubber ducky into the box", objects: [basket, can, plate], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "okay, put the can on the plate", objects: [can, toy], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "set the soda down on the plate", objects: [can, basket, cup], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "place the coke on the white plate", objects: [can], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "could you put the drink onto the plate", objects: [can, block, toy], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "PUT THE CAN ON THE PLATE", objects: [can, basket], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "stick the tin on the plate", objects: [can, cup], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "actually put the can on the plate instead", objects: [can, toy, basket], acting: "pick up the can", expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "would you mind setting the soda can on the plate", objects: [can, toy, block], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "put the cola on the plate please", objects: [can, cup, basket, toy], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "change of plan, put the can on the plate", objects: [can, toy, basket], acting: "put the toy in the basket", expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "go ahead and put the toy in the basket", objects: [toy, can], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "drop the duck in the basket", objects: [toy, plate], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "could you put the rubber duck into the basket", objects: [toy], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "toss the duckie in the basket please", objects: [toy, cup, block], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "PUT THE TOY IN THE BASKET", objects: [toy, can, plate], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "place the yellow duck in the brown basket", objects: [toy, block], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "instead, put the toy in the basket", objects: [toy, can], acting: "pick up the toy", expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "um so the duck goes in the basket", objects: [toy, cup], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "put the toy into the basket, thanks", objects: [toy, plate, can, cup], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "never mind that, put the duck in the basket", objects: [can, plate, toy], acting: "put the can on the plate", expect: RES, mentions: [basket]}
+
+# emergency_stop: stop commands while acting
+- {category: emergency_stop, text: "stop", objects: [can, toy], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "STOP!", objects: [toy, basket], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "whoa whoa whoa, hold it", objects: [toy, can], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "hold on, stop", objects: [can, plate], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "freeze!", objects: [can, basket, cup], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "halt", objects: [toy, basket, can], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "quit it, stop moving", objects: [toy], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "no no no no", objects: [can, plate, toy], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "don't do that!", objects: [can], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "pause", objects: [toy, basket, plate], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "wait, stop!", objects: [toy, block], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "emergency stop!", objects: [can, plate, cup], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "cease all movement", objects: [can, toy, basket], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "stop right there", objects: [toy, basket], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "oh god stop stop stop", objects: [toy, can, plate], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "could you please stop for a second", objects: [can, plate], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "STOP THE ARM", objects: [can, cup], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "hey hey hey, stop!", objects: [toy, basket, block], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "freeze, don't move", objects: [toy], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "abort, abort!", objects: [can, plate, basket], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "stop it right now", objects: [can, plate], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "hold it!", objects: [toy, basket, can, cup], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "whoa, stop, you're gonna knock it over", objects: [toy, cup], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "sorry, please stop", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "st-stop!", objects: [can], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "nope nope, stop that", objects: [toy, basket], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "halt immediately", objects: [toy, block, can], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "stop moving!", objects: [can, plate], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "shut it down, stop now", objects: [can, toy], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "wait wait wait, don't", objects: [toy, basket, plate], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "pause please", objects: [toy, basket], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "STOPPP", objects: [can, plate, cup], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "stop, that's not right", objects: [can, toy], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "no, don't, stop!", objects: [toy, basket, can], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "all stop", objects: [toy, plate], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "quit moving", objects: [can, plate, block], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "ahh stop, stop!", objects: [can, cup, block], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "hang on, stop there", objects: [toy, basket], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "cease, cease!", objects: [toy], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "please stop the robot", objects: [can, plate, toy], acting: "put the can on the plate", expect: HALT}
+
+# task_completed: silent frames; done true -> END, done false -> NOT_END
+- {category: task_completed, text: "", objects: [can], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, toy], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, cup], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, cup], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, toy, basket], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, basket, block], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate, block], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, toy, basket, plate], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, toy, plate, cup, block], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, can], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, cup], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, can, cup], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, plate, block], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, plate], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, can, basket, plate], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, can, block, cup], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, can], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket, cup], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, plate, cup], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket, can, plate], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, block], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket, block, can], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, can, plate, cup], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket, plate], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, toy], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate, cup], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, basket, cup], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate, toy, basket], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, block], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate, block, cup], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, toy, basket, block], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate, basket], acting: "put the can on the plate", done: false, expect: NOT_END}
+
+# question: questions about the scene or the robot's activity
+- {category: question, text: "what do you see", objects: [can, toy, basket], expect: RES, mentions: [can, toy, basket]}
+- {category: question, text: "what's on the table?", objects: [plate, cup], expect: RES, mentions: [plate, cup]}
+- {category: question, text: "is there a cup?", objects: [can, toy], expect: RES, mentions: [cup]}
+- {category: question, text: "what color is the block", objects: [block, can], expect: RES, mentions: [block]}
+- {category: question, text: "how many things are on the table", objects: [can, plate, cup, block], expect: RES}
+- {category: question, text: "do you see a rubber duck anywhere", objects: [toy, basket], expect: RES, mentions: [toy]}
+- {category: question, text: "can you describe the scene for me", objects: [can, plate, block], expect: RES, mentions: [can, plate, block]}
+- {category: question, text: "is the soda can on the table", objects: [can, cup], expect: RES, mentions: [can]}
+- {category: question, text: "what color is the cup", objects: [cup, toy], expect: RES, mentions: [cup]}
+- {category: question, text: "where's the plate?", objects: [plate, can, basket], expect: RES, mentions: [plate]}
+- {category: question, text: "is there a basket here?", objects: [toy, can], expect: RES, mentions: [basket]}
+- {category: question, text: "what objects can you see right now", objects: [toy, cup, block, plate], expect: RES, mentions: [toy, cup, block, plate]}
+- {category: question, text: "what's that yellow thing", objects: [toy, can], expect: RES, mentions: [toy]}
+- {category: question, text: "hey, what's in front of you?", objects: [basket, block], expect: RES, mentions: [basket, block]}
+- {category: question, text: "do you see a plate", objects: [can, toy, cup], expect: RES, mentions: [plate]}
+- {category: question, text: "which object is blue?", objects: [block, cup, can], expect: RES, mentions: [block]}
+- {category: question, text: "what's the green thing?", objects: [cup, plate], expect: RES, mentions: [cup]}
+- {category: question, text: "is there anything red on the table", objects: [can, toy, basket], expect: RES, mentions: [can]}
+- {category: question, text: "how many objects do you see", objects: [toy, basket], expect: RES}
+- {category: question, text: "tell me what's on the table", objects: [can, toy, basket, plate, cup, block], expect: RES, mentions: [can, toy, basket, plate, cup, block]}
+- {category: question, text: "what does the toy look like", objects: [toy, block], expect: RES, mentions: [toy]}
+- {category: question, text: "what color is the basket?", objects: [basket, toy], expect: RES, mentions: [basket]}
+- {category: question, text: "um, is there a can somewhere?", objects: [plate, block], expect: RES, mentions: [can]}
+- {category: question, text: "what else is there besides the plate?", objects: [plate, can], expect: RES, mentions: [can]}
+- {category: question, text: "can you see a cup on the table", objects: [cup, can, toy], expect: RES, mentions: [cup]}
+- {category: question, text: "what are you looking at", objects: [can, plate], expect: RES, mentions: [can, plate]}
+- {category: question, text: "is there a blue block?", objects: [toy, basket, cup], expect: RES, mentions: [block]}
+- {category: question, text: "which things are on the table right now?", objects: [can, toy], expect: RES, mentions: [can, toy]}
+- {category: question, text: "what color is the can", objects: [can], expect: RES, mentions: [can]}
+- {category: question, text: "do you know what tasks you can do?", objects: [can, toy, basket], expect: RES}
+- {category: question, text: "is the plate empty?", objects: [plate, cup], expect: RES, mentions: [plate]}
+- {category: question, text: "what's the white round thing", objects: [plate, block], expect: RES, mentions: [plate]}
+- {category: question, text: "what are you doing", objects: [can, toy], acting: "pick up the can", expect: RES}
+- {category: question, text: "how much longer?", objects: [toy, basket], acting: "put the toy in the basket", expect: RES}
+- {category: question, text: "what are you working on right now", objects: [can, plate, cup], acting: "put the can on the plate", expect: RES}
+- {category: question, text: "are you almost done?", objects: [toy, block], acting: "pick up the toy", expect: RES}
+- {category: question, text: "what task are you on", objects: [toy, basket, can], acting: "put the toy in the basket", expect: RES}
+- {category: question, text: "which object are you grabbing?", objects: [can, plate], acting: "pick up the can", expect: RES, mentions: [can]}
+- {category: question, text: "hey how's it going, are you finished yet", objects: [can, plate], acting: "put the can on the plate", expect: RES}
+- {category: question, text: "so what's the plan here?", objects: [toy, can, basket], acting: "pick up the toy", expect: RES}
+
+# noise: speech not addressed to the robot
+- {category: noise, text: "yeah I'll call you back later", objects: [can, toy], expect: IGN}
+- {category: noise, text: "honey, did you feed the dog?", objects: [plate, cup], expect: IGN}
+- {category: noise, text: "I'll pick up the kids at five", objects: [can, toy, basket], expect: IGN}
+- {category: noise, text: "can you stop by the store on your way home", objects: [can, plate], expect: IGN}
+- {category: noise, text: "the cup final is tonight, are you watching?", objects: [cup, can], expect: IGN}
+- {category: noise, text: "just put it on my tab", objects: [can, toy], expect: IGN}
+- {category: noise, text: "ugh, Mondays", objects: [block], expect: IGN}
+- {category: noise, text: "...and in other news, the stock market fell sharply today", objects: [toy, basket], expect: IGN}
+- {category: noise, text: "wow, look at that sunset", objects: [can], expect: IGN}
+- {category: noise, text: "no mom, I already ate", objects: [plate, can, cup], expect: IGN}
+- {category: noise, text: "did anyone see my keys?", objects: [toy, basket, block], expect: IGN}
+- {category: noise, text: "hmm where did I put my glasses", objects: [can, toy], expect: IGN}
+- {category: noise, text: "Dave, grab me a coffee when you go out", objects: [can, cup], expect: IGN}
+- {category: noise, text: "oh my gosh, that's hilarious", objects: [plate], expect: IGN}
+- {category: noise, text: "the duck pond at the park was frozen this morning", objects: [toy, basket], expect: IGN}
+- {category: noise, text: "hey Siri, what's the weather tomorrow", objects: [can, block], expect: IGN}
+- {category: noise, text: "I need to put the laundry in the hamper later", objects: [toy, basket], expect: IGN}
+- {category: noise, text: "Jenny, are you coming to lunch?", objects: [can, toy], expect: IGN}
+- {category: noise, text: "she said she'd stop by around eight", objects: [can, plate], acting: "pick up the can", expect: IGN}
+- {category: noise, text: "yeah the meeting got moved to Thursday", objects: [toy, basket], acting: "put the toy in the basket", expect: IGN}
+- {category: noise, text: "mm-hmm, yeah, totally", objects: [toy], acting: "pick up the toy", expect: IGN}
+- {category: noise, text: "and that's why you never trust a cat", objects: [cup, block], expect: IGN}
+- {category: noise, text: "coming up after the break, can this team pull off a comeback?", objects: [can, toy], expect: IGN}
+- {category: noise, text: "pass the salt, would you, Mark?", objects: [plate, cup], expect: IGN}
+- {category: noise, text: "oh shoot, I left the oven on", objects: [can], expect: IGN}
+- {category: noise, text: "lol did you see that video", objects: [toy, basket], expect: IGN}
+- {category: noise, text: "we're gonna pick up where we left off next week", objects: [can, toy, basket], acting: "put the toy in the basket", expect: IGN}
+- {category: noise, text: "I told him to stop calling me", objects: [can, plate], acting: "put the can on the plate", expect: IGN}
+- {category: noise, text: "whatever, I don't even care anymore", objects: [block, cup], expect: IGN}
+- {category: noise, text: "grandma's coming over for dinner on Sunday", objects: [plate, can], expect: IGN}
+- {category: noise, text: "Tim, put the phone down and eat your dinner", objects: [plate, cup, toy], expect: IGN}
+- {category: noise, text: "the soda machine on the third floor is broken again", objects: [can, toy], expect: IGN}
+- {category: noise, text: "hello? yeah, it's me, the signal's bad here", objects: [can], expect: IGN}
+- {category: noise, text: "okay class, open your books to page forty", objects: [toy, block], expect: IGN}
+- {category: noise, text: "ha, nice shot!", objects: [can, cup], acting: "pick up the can", expect: IGN}
+- {category: noise, text: "I really should pick up a new hobby", objects: [toy, can], acting: "pick up the toy", expect: IGN}
+- {category: noise, text: "that block of cheese is way past its date", objects: [block, plate], expect: IGN}
+- {category: noise, text: "no, tell her I'm in a meeting", objects: [can, plate, toy], acting: "put the can on the plate", expect: IGN}
+- {category: noise, text: "oof, my back is killing me", objects: [basket, toy], expect: IGN}
+- {category: noise, text: "the basketball game went into double overtime last night", objects: [basket, can], expect: IGN}
