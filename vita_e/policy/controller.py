@@ -112,8 +112,8 @@ class ControllerNet(nn.Module):
         if self.cfg.reference:
             ref = v["slots"] if ref_slots is None else ref_slots
             parts.append(self.ref_proj(ref) + self.ref_segment)
+        n_ref = parts[3].shape[1] if self.cfg.reference else 0
         mem = torch.cat([*parts, tsk], dim=1)
-        n_ref = mem.shape[1] - img.shape[1] - slots.shape[1] - txt.shape[1] - 1
         pad = torch.cat([torch.zeros(b, img.shape[1] + slots.shape[1], dtype=torch.bool),
                          ~text_mask.bool(), torch.zeros(b, n_ref + 1, dtype=torch.bool)], dim=1)
         return mem, pad, v

@@ -286,9 +286,8 @@ def make_examples(pool: ImagePool, count: int, seed: int,
     scene_idx = np.nonzero(pool.task == 0)[0]
     acting_idx = np.nonzero((pool.task > 0) & (pool.done == 0))[0]
     done_idx = np.nonzero((pool.task > 0) & (pool.done == 1))[0]
-    hiding_idx = (np.nonzero(hidden[acting_idx].any(axis=1))[0] if hidden is not None
+    hiding_idx = (acting_idx[hidden[acting_idx].any(axis=1)] if hidden is not None
                   else np.zeros(0, np.int64))
-    hiding_idx = acting_idx[hiding_idx] if len(hiding_idx) else hiding_idx
     if len(scene_idx) == 0 or len(acting_idx) == 0 or len(done_idx) == 0:
         raise InputError("curation: need rendered scenes and demonstration frames (done and not)")
     texts: dict[str, int] = {}
