@@ -3,8 +3,11 @@
 1. Workers: two controller calls back to back vs at once on two threads vs two
    processes (torch 1 thread each): does inference of the two models truly overlap?
 2. The 20 Hz loop while both models infer (a question answered during an action, a
-   stop, a switch): missed deadlines (a tick whose work overran the period, or that
-   started a period late) and tick jitter (start lateness, p50 / p99 / max); each missed
+   stop, a switch), side by side in one run: the camera images rendered in the control
+   loop (the baseline) against on the camera thread (shipped), each trial under both in
+   turn: missed deadlines (a tick whose work overran the period, or that started a
+   period late), tick jitter (start lateness, p50 / p99 / max) and tick work (wall, and
+   the loop thread's CPU time: the gap is waiting for the GIL or a core); each missed
    tick is listed with its scenario, seed, timing and any collection that overlapped it.
 3. Latency: stop (utterance -> commanded stop) against the controller's own decision
    latency + 1 tick; the e-stop input (model-free) in ticks; the voice answer while
@@ -138,8 +141,102 @@ def full_collection(repeats: int = 5) -> dict[str, float]:
             "ratio": unfrozen / max(frozen, 1e-9)}
 
 
-def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[str, object]:
-    from vita_e.fsm import events as ev
+class _Tally:
+    """What one runtime configuration measured over the trials."""
+
+    def __init__(self) -> None:
+        self.lateness: list[float] = []
+        self.duration: list[float] = []
+        self.cpu: list[float] = []
+        self.missed: list[dict[str, object]] = []
+        self.ticks = 0
+        self.stop: list[float] = []
+        self.ctrl_decision: list[float] = []
+        self.estop_ticks: list[float] = []
+        self.voice_idle: list[float] = []
+        self.voice_acting: list[float] = []
+        self.successes: dict[str, list[bool]] = {}
+        self.why: dict[str, set[str]] = {}  # distinct reasons trials failed
+        self.windows: list[tuple[float, float]] = []  # each trial's loop (perf_counter)
+
+    def add(self, name: str, seed: int, r, pauses: GcPauses) -> None:
+        from vita_e.fsm import events as ev
+
+        rec = r.record
+        self.successes.setdefault(name, []).append(r.success)
+        if not r.success:
+            self.why.setdefault(name, set()).update(r.failures)
+        period = rec.period
+        for s in rec.ticks[2:]:
+            self.lateness.append(s.lateness)
+            self.duration.append(s.duration)
+            self.cpu.append(s.cpu)
+            if s.lateness > period or s.duration > period:
+                a = (rec.clock_origin or 0.0) + s.t  # when it should have started
+                b = a + s.lateness + s.duration
+                gcs = [f"gen {g} {d * 1e3:.0f} ms" for g, d, t0 in pauses.pauses
+                       if t0 < b and t0 + d > a - period]
+                self.missed.append({"scenario": name, "seed": seed, "tick": s.tick,
+                                    "late_ms": round(s.lateness * 1e3, 1),
+                                    "work_ms": round(s.duration * 1e3, 1),
+                                    "loop_cpu_ms": round(s.cpu * 1e3, 1), "collections": gcs})
+            self.ticks += 1
+        for inp in rec.inputs:
+            if inp.kind == "estop":
+                h = [c.tick for c in rec.commands
+                     if isinstance(c.item, ev.Halt) and c.item.category == 0]
+                self.estop_ticks.append(h[0] - inp.tick if h else float("inf"))
+                continue
+            d = rec.decided(inp.uid or -1)
+            if d is None:
+                continue
+            if d.outcome == "halted":
+                halt = rec.first(ev.Halt, inp.t)
+                first = next(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
+                             and e.item.turn == d.turn)
+                self.stop.append(halt.t - inp.t)
+                self.ctrl_decision.append(first - inp.t)  # [HALT] is its first piece
+            started = rec.answer_start(inp.uid or -1)
+            if d.outcome == "answered" and started is not None:
+                acting = any(t <= inp.t for _, _, t in rec.loops.values())
+                (self.voice_acting if acting else self.voice_idle).append(started - inp.t)
+
+    def summary(self, pauses: GcPauses) -> dict[str, object]:
+        lat, dur, cpu = (np.asarray(x) * 1e3 for x in (self.lateness, self.duration, self.cpu))
+        inside = [p for p in pauses.pauses if any(a <= p[2] <= b for a, b in self.windows)]
+        longest = max(inside, key=lambda p: p[1], default=(0, 0.0, 0.0))
+
+        def pct(x: np.ndarray) -> dict[str, float]:
+            return {"p50": float(np.median(x)), "p99": float(np.percentile(x, 99)),
+                    "max": float(x.max())}
+
+        return {
+            "ticks": self.ticks, "missed_deadlines": len(self.missed), "missed": self.missed,
+            "lateness_ms": pct(lat), "tick_work_ms": pct(dur), "loop_cpu_ms": pct(cpu),
+            "ticks_over_half_period": int((dur > 25.0).sum()),
+            "stop_s": self.stop, "stop_decision_s": self.ctrl_decision,
+            "stop_within_decision_plus_tick": all(
+                s <= d + 0.05 + 1e-6 for s, d in zip(self.stop, self.ctrl_decision, strict=True)),
+            "estop_ticks": self.estop_ticks,
+            "voice_idle_s": self.voice_idle, "voice_acting_s": self.voice_acting,
+            "voice_ratio": (statistics.median(self.voice_acting) / statistics.median(self.voice_idle)
+                            if self.voice_idle and self.voice_acting else None),
+            "success": {k: f"{sum(v)}/{len(v)}" for k, v in self.successes.items()},
+            "failures": {k: sorted(v) for k, v in self.why.items()},
+            "gc": {"collections": len(inside), "longest_ms": longest[1] * 1e3,
+                   "longest_generation": longest[0]},
+        }
+
+
+VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline
+    "render in the loop": {"render_off_loop": False},
+    "camera thread (shipped)": {"render_off_loop": True},
+}
+
+
+def realtime(trials: int, models: tuple[ModelInstance, ModelInstance],
+             variants: dict[str, dict[str, object]] = VARIANTS) -> dict[str, dict[str, object]]:
+    """Every trial under each variant in turn (interleaved, so both see the same machine)."""
     from vita_e.runtime import RuntimeConfig
     from vita_e.scenario.runner import ScenarioSession
     from vita_e.scenario.schema import load_scenario
@@ -147,82 +244,55 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance]) -> dict[s
     scn_dir = ROOT / "spec" / "scenarios"
     names = ["concurrency.yaml", "emergency_stop_during_action.yaml",
              "action_switching_can_to_toy.yaml", "estop_input.yaml"]
-    session = ScenarioSession(models, RuntimeConfig(clock="real"))
-    lateness, duration, missed, ticks = [], [], [], 0
-    stop, ctrl_decision, estop_ticks, voice_idle, voice_acting = [], [], [], [], []
-    successes: dict[str, list[bool]] = {}
-    why: dict[str, set[str]] = {}  # distinct reasons trials failed
-    windows: list[tuple[float, float]] = []  # each trial's run (model set-up excluded)
+    sessions = {v: ScenarioSession(models, RuntimeConfig(clock="real", **kw))  # type: ignore[arg-type]
+                for v, kw in variants.items()}
+    tallies = {v: _Tally() for v in variants}
     try:
         with GcPauses() as pauses:
             for name in names:
                 scn = load_scenario(scn_dir / name)
                 for seed in range(trials):
-                    t_run = time.perf_counter()
-                    r = session.run(scn, seed, picture=False)
-                    windows.append((t_run, time.perf_counter()))
-                    rec = r.record
-                    successes.setdefault(scn.name, []).append(r.success)
-                    if not r.success:
-                        why.setdefault(scn.name, set()).update(r.failures)
-                    period = rec.period
-                    for s in rec.ticks[2:]:
-                        lateness.append(s.lateness)
-                        duration.append(s.duration)
-                        if s.lateness > period or s.duration > period:
-                            a = (rec.clock_origin or 0.0) + s.t  # when it should have started
-                            b = a + s.lateness + s.duration
-                            gcs = [f"gen {g} {d * 1e3:.0f} ms" for g, d, t0 in pauses.pauses
-                                   if t0 < b and t0 + d > a - period]
-                            missed.append({"scenario": scn.name, "seed": seed, "tick": s.tick,
-                                           "late_ms": round(s.lateness * 1e3, 1),
-                                           "work_ms": round(s.duration * 1e3, 1),
-                                           "collections": gcs})
-                        ticks += 1
-                    for inp in rec.inputs:
-                        if inp.kind == "estop":
-                            h = [c.tick for c in rec.commands
-                                 if isinstance(c.item, ev.Halt) and c.item.category == 0]
-                            estop_ticks.append(h[0] - inp.tick if h else float("inf"))
-                            continue
-                        d = rec.decided(inp.uid or -1)
-                        if d is None:
-                            continue
-                        if d.outcome == "halted":
-                            halt = rec.first(ev.Halt, inp.t)
-                            first = next(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
-                                         and e.item.turn == d.turn)
-                            stop.append(halt.t - inp.t)
-                            ctrl_decision.append(first - inp.t)  # [HALT] is its first piece
-                        started = rec.answer_start(inp.uid or -1)
-                        if d.outcome == "answered" and started is not None:
-                            acting = any(t <= inp.t for _, _, t in rec.loops.values())
-                            (voice_acting if acting else voice_idle).append(started - inp.t)
+                    for v, session in sessions.items():
+                        r = session.run(scn, seed, picture=False)
+                        # the loop's run: from its clock's start (the warm-up's collection,
+                        # freeze_heap, is before it) to the end of its last tick
+                        t0 = r.record.clock_origin or 0.0
+                        tallies[v].windows.append((t0, t0 + len(r.record.ticks) * r.record.period))
+                        tallies[v].add(scn.name, seed, r, pauses)
     finally:
-        session.close()
-    lat = np.asarray(lateness)
-    inside = [p for p in pauses.pauses if any(a <= p[2] <= b for a, b in windows)]
-    longest = max(inside, key=lambda p: p[1], default=(0, 0.0, 0.0))
-    return {
-        "ticks": ticks, "missed_deadlines": len(missed),
-        "missed": missed,
-        "lateness_ms": {"p50": float(np.percentile(lat, 50) * 1e3),
-                        "p99": float(np.percentile(lat, 99) * 1e3), "max": float(lat.max() * 1e3)},
-        "tick_work_ms": {"p50": float(np.median(duration) * 1e3),
-                         "p99": float(np.percentile(duration, 99) * 1e3),
-                         "max": float(np.max(duration) * 1e3)},
-        "stop_s": stop, "stop_decision_s": ctrl_decision,
-        "stop_within_decision_plus_tick": all(
-            s <= d + 0.05 + 1e-6 for s, d in zip(stop, ctrl_decision, strict=True)),
-        "estop_ticks": estop_ticks,
-        "voice_idle_s": voice_idle, "voice_acting_s": voice_acting,
-        "voice_ratio": (statistics.median(voice_acting) / statistics.median(voice_idle)
-                        if voice_idle and voice_acting else None),
-        "success": {k: f"{sum(v)}/{len(v)}" for k, v in successes.items()},
-        "failures": {k: sorted(v) for k, v in why.items()},
-        "gc": {"collections": len(inside), "longest_ms": longest[1] * 1e3,
-               "longest_generation": longest[0]},
-    }
+        for session in sessions.values():
+            session.close()
+    return {v: t.summary(pauses) for v, t in tallies.items()}
+
+
+def _print_variant(name: str, rt: dict, trials: int) -> None:
+    med = statistics.median
+    print(f"{name}: real-time loop over {rt['ticks']} ticks ({trials} trials x 4 scenarios)")
+    print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}")
+    for m in rt["missed"]:
+        print(f"    missed: {m['scenario']} seed {m['seed']} tick {m['tick']}: started "
+              f"{m['late_ms']} ms late, work {m['work_ms']} ms (loop CPU {m['loop_cpu_ms']} ms); "
+              f"collections overlapping: {', '.join(m['collections']) or 'none'}")
+    lm, tw, lc = rt["lateness_ms"], rt["tick_work_ms"], rt["loop_cpu_ms"]
+    print(f"  tick start lateness p50 {lm['p50']:.2f} ms, p99 {lm['p99']:.2f} ms, max {lm['max']:.2f} ms")
+    print(f"  tick work p50 {tw['p50']:.2f} ms, p99 {tw['p99']:.2f} ms, max {tw['max']:.2f} ms "
+          f"(period 50 ms; {rt['ticks_over_half_period']} ticks over 25 ms); loop CPU p50 "
+          f"{lc['p50']:.2f}, p99 {lc['p99']:.2f}, max {lc['max']:.2f} ms")
+    if rt["stop_s"]:
+        print(f"  stop latency median {med(rt['stop_s']) * 1e3:.0f} ms vs the controller's decision "
+              f"{med(rt['stop_decision_s']) * 1e3:.0f} ms; every stop <= decision + 1 tick: "
+              f"{rt['stop_within_decision_plus_tick']}")
+    if rt["estop_ticks"]:
+        print(f"  e-stop input -> category-0 stop: max {max(rt['estop_ticks'])} tick(s)")
+    if rt["voice_ratio"] is not None:
+        print(f"  voice answer idle median {med(rt['voice_idle_s']) * 1e3:.0f} ms, while acting "
+              f"{med(rt['voice_acting_s']) * 1e3:.0f} ms: ratio {rt['voice_ratio']:.2f}x")
+    g = rt["gc"]
+    print(f"  garbage collections while the loops ran: {g['collections']}, longest "
+          f"{g['longest_ms']:.1f} ms (generation {g['longest_generation']})")
+    print(f"  scenario successes: {rt['success']}")
+    for scn, reasons in rt["failures"].items():
+        print(f"    {scn} failed: {'; '.join(reasons)}")
 
 
 def main() -> None:
@@ -242,7 +312,6 @@ def main() -> None:
     if args.json:
         print(json.dumps({"overlap": ov, "gc_full_collection": full, "realtime": rt}))
         return
-    med = statistics.median
     print(f"workers ({args.calls} controller calls per model, torch 1 thread each)")
     print(f"  back to back {ov['serial_s']:.2f} s | two threads {ov['threads_s']:.2f} s "
           f"(speed-up {ov['threads_speedup']:.2f}x) | two processes {ov['process_each_s']:.2f} s "
@@ -250,33 +319,12 @@ def main() -> None:
     print(f"full garbage collection, models loaded ({full['objects']:,} objects): "
           f"{full['full_ms']:.1f} ms all tracked | {full['frozen_ms']:.2f} ms after gc.freeze() "
           f"(the baseline walks them all; frozen, only new objects)")
-    print(f"real-time loop over {rt['ticks']} ticks ({args.trials} trials x 4 scenarios)")
-    print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}")
-    for m in rt["missed"]:
-        print(f"    missed: {m['scenario']} seed {m['seed']} tick {m['tick']}: started "
-              f"{m['late_ms']} ms late, work {m['work_ms']} ms; collections overlapping: "
-              f"{', '.join(m['collections']) or 'none'}")
-    lm = rt["lateness_ms"]
-    print(f"  tick start lateness p50 {lm['p50']:.2f} ms, p99 {lm['p99']:.2f} ms, max {lm['max']:.2f} ms")
-    tw = rt["tick_work_ms"]
-    print(f"  tick work p50 {tw['p50']:.2f} ms, p99 {tw['p99']:.2f} ms, max {tw['max']:.2f} ms "
-          f"(period 50 ms)")
-    if rt["stop_s"]:
-        print(f"  stop latency median {med(rt['stop_s']) * 1e3:.0f} ms vs the controller's decision "
-              f"{med(rt['stop_decision_s']) * 1e3:.0f} ms; every stop <= decision + 1 tick: "
-              f"{rt['stop_within_decision_plus_tick']}")
-    if rt["estop_ticks"]:
-        print(f"  e-stop input -> category-0 stop: max {max(rt['estop_ticks'])} tick(s)")
-    if rt["voice_ratio"] is not None:
-        print(f"  voice answer idle median {med(rt['voice_idle_s']) * 1e3:.0f} ms, while acting "
-              f"{med(rt['voice_acting_s']) * 1e3:.0f} ms: ratio {rt['voice_ratio']:.2f}x")
-    g = rt["gc"]
-    print(f"  garbage collections while the trials ran: {g['collections']}, longest "
-          f"{g['longest_ms']:.1f} ms (generation {g['longest_generation']})")
-    print(f"  scenario successes: {rt['success']}")
-    for name, reasons in rt["failures"].items():
-        print(f"    {name} failed: {'; '.join(reasons)}")
-
+    for name, result in rt.items():
+        _print_variant(name, result, args.trials)
+    (base, b), (ours, o) = rt.items()
+    bw, ow = b["tick_work_ms"], o["tick_work_ms"]
+    print(f"{ours} vs {base}: missed deadlines {o['missed_deadlines']} vs {b['missed_deadlines']}; "
+          f"tick work p99 {bw['p99'] / ow['p99']:.1f}x lower, max {bw['max'] / ow['max']:.1f}x lower")
 
 if __name__ == "__main__":
     main()

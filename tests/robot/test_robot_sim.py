@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from vita_e.errors import InputError
-from vita_e.robot.protocol import ActionStatus, Robot, RobotMode, StopCategory
+from vita_e.robot.protocol import ActionStatus, Robot, RobotMode, SnapshotCamera, StopCategory
 from vita_e.robot.scene import CameraConfig, make_scene, sample_scene
 from vita_e.robot.sim import MujocoRobot, RobotConfig
 
@@ -39,6 +39,42 @@ def test_observation_shapes_and_optional_wrist_camera() -> None:
     assert r.observe(render=False).images == {}
     r.step(None)
     assert r.observe(render=False).time == pytest.approx(0.05)
+    r.close()
+
+
+def test_a_snapshot_renders_on_another_thread_exactly_what_observe_gave_then() -> None:
+    import threading
+
+    r = MujocoRobot(make_scene(["can", "toy"], 2), config=RobotConfig(
+        cameras=CameraConfig(front_size=(32, 40), wrist_size=(16, 16))))
+    assert isinstance(r, SnapshotCamera)
+    actions = _random_actions(r, 12, 3)
+    for a in actions[:6]:
+        r.step(a)
+    then = r.observe()
+    snap = r.snapshot()
+    for a in actions[6:]:  # the arm moves on before the snapshot is rendered
+        r.step(a)
+    now = r.observe()
+    out: list = []
+    th = threading.Thread(target=lambda: out.append(r.render_snapshot(snap)))
+    th.start()
+    th.join()
+    got = out[0]
+    for cam in ("front", "wrist"):
+        assert np.array_equal(got.images[cam], then.images[cam])
+        assert not got.images[cam].flags.writeable
+    assert not np.array_equal(got.images["front"], now.images["front"])  # it did move
+    assert np.array_equal(got.state, then.state) and got.tick == then.tick == 6
+    assert got.time == then.time and got.mode == then.mode
+    # the copy is reused, and a rebuilt scene gets a fresh one (not the old model's)
+    assert r.snapshot().data is snap.data
+    r.reset(make_scene(["can"], 3))
+    again = r.snapshot()
+    assert again.model is r.model and again.data is not snap.data
+    assert np.array_equal(r.render_snapshot(again).images["front"], r.observe().images["front"])
+    with pytest.raises(TypeError, match="not a snapshot"):
+        r.render_snapshot(object())
     r.close()
 
 

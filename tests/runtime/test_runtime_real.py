@@ -3,12 +3,21 @@ waits for a model, cancellation within one piece, and a hung model."""
 
 from __future__ import annotations
 
+import threading
 import time
 
 import numpy as np
 
-from tests.runtime.conftest import REPLIES, BlockingController, DriftExpert, SlowController
+from tests.runtime.conftest import (
+    REPLIES,
+    SMALL,
+    BlockingController,
+    DriftExpert,
+    SlowController,
+)
 from vita_e.fsm import events as ev
+from vita_e.robot.scene import make_scene
+from vita_e.robot.sim import MujocoRobot
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
 
 REAL = RuntimeConfig(clock="real")
@@ -123,3 +132,71 @@ def test_nested_freezes_thaw_when_the_last_loop_ends() -> None:
     assert gc.get_freeze_count() == 0
 
 
+
+
+class _RenderSpy(MujocoRobot):
+    """The real robot, noting which thread renders (a spy for the camera-thread tests)."""
+
+    def __init__(self, *a, fail_after: int | None = None, **kw) -> None:
+        super().__init__(*a, **kw)
+        self.loop_renders: list[str] = []
+        self.snapshot_renders: list[str] = []
+        self.fail_after = fail_after
+
+    def observe(self, *, render: bool = True):
+        if render:
+            self.loop_renders.append(threading.current_thread().name)
+        return super().observe(render=render)
+
+    def render_snapshot(self, snapshot):
+        self.snapshot_renders.append(threading.current_thread().name)
+        if self.fail_after is not None and len(self.snapshot_renders) > self.fail_after:
+            raise OSError("camera unplugged")
+        return super().render_snapshot(snapshot)
+
+
+def test_images_are_rendered_on_the_camera_thread_never_in_the_control_loop() -> None:
+    robot = _RenderSpy(make_scene(["can", "toy", "basket"], seed=1), config=SMALL)
+    models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.002),
+                                 DriftExpert(delay_s=0.01)) for _ in range(2))
+    with Runtime(models, robot, config=RuntimeConfig(clock="real", frame_every=2)) as rt:
+        rt.say("pick up the can")
+        rt.run_for(0.8)
+        rt.say("what do you see")
+        rt.run_for(0.6)
+    assert robot.loop_renders == []  # warm-up included
+    chunks = [c for c in rt.record.calls if c["kind"] == "chunk"]
+    turns = [c for c in rt.record.calls if c["kind"] == "turn"]
+    assert chunks and len(turns) >= 2  # the workers got their observations
+    assert set(robot.snapshot_renders) == {"camera"}
+    assert len(rt.frames) == len(rt.record.ticks) // 2  # every frame asked for, close() waits
+    assert rt.frames[0].shape == (32, 32, 3)
+    robot.close()
+
+
+def test_the_baseline_renders_in_the_loop() -> None:
+    robot = _RenderSpy(make_scene(["can"], seed=1), config=SMALL)
+    models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.002), DriftExpert())
+                   for _ in range(2))
+    with Runtime(models, robot, config=RuntimeConfig(clock="real",
+                                                     render_off_loop=False)) as rt:
+        rt.say("what do you see")
+        rt.run_for(0.5)
+    assert robot.snapshot_renders == [] and threading.main_thread().name in robot.loop_renders
+    assert [c for c in rt.record.calls if c["kind"] == "turn"]
+    robot.close()
+
+
+def test_a_failing_camera_is_a_fault_of_the_model_that_looked_and_the_arm_stops() -> None:
+    robot = _RenderSpy(make_scene(["can", "toy", "basket"], seed=1), config=SMALL,
+                       fail_after=1)  # the warm-up's image, then nothing
+    models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.002),
+                                 DriftExpert(delay_s=0.01)) for _ in range(2))
+    with Runtime(models, robot, config=REAL) as rt:
+        rt.say("pick up the can")
+        rt.run_for(1.0)
+    faults = [c.item for c in rt.record.commands if isinstance(c.item, ev.FaultRecorded)]
+    assert faults and all("camera unplugged" in f.reason for f in faults)
+    assert not any(s.moving for s in rt.record.ticks)  # no chunk ever ran
+    assert robot.is_stopped()
+    robot.close()

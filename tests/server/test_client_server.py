@@ -5,9 +5,15 @@ the server goes silent or the connection drops, and nothing from the dead turn r
 from __future__ import annotations
 
 import json
+import threading
 
-from tests.server.conftest import Proxy, make_server
-from vita_e.server.client import ClientConfig, RobotClient
+import pytest
+
+from tests.server.conftest import SMALL, Proxy, make_server
+from vita_e.robot.protocol import RobotMode
+from vita_e.robot.scene import make_scene
+from vita_e.robot.sim import MujocoRobot
+from vita_e.server.client import ClientConfig, ClientError, RobotClient
 from vita_e.server.server import ServerThread
 
 
@@ -144,3 +150,35 @@ def test_after_an_estop_no_task_chunk_or_retraction_moves_the_robot_until_reset(
     c._apply_inputs()
     c._apply(m.TaskMsg(model="II", epoch=2, instruction="pick up the can"))  # a new task
     assert c.task == ("II", 2) and not c.estopped
+
+
+class _CameraFailsAfter(MujocoRobot):
+    """The real robot whose camera dies after ``n`` images (fault injection)."""
+
+    def __init__(self, n: int) -> None:
+        super().__init__(make_scene(["can", "toy", "basket"], seed=1), config=SMALL)
+        self.n = n
+        self.rendered_on: set[str] = set()
+
+    def render_snapshot(self, snapshot):
+        self.rendered_on.add(threading.current_thread().name)
+        if self.n <= 0:
+            raise OSError("camera unplugged")
+        self.n -= 1
+        return super().render_snapshot(snapshot)
+
+
+def test_images_are_rendered_off_the_loop_and_a_dead_camera_stops_the_robot(server):
+    robot = _CameraFailsAfter(40)
+    c = RobotClient(robot, ClientConfig(url=server.url))
+    c.connect()
+    c.say("pick up the can")
+    with pytest.raises(ClientError, match="camera: OSError: camera unplugged"):
+        c.run(stop_when=lambda cl: cl.tick > 600)
+    assert robot.rendered_on == {"camera"}
+    assert [e["code"] for e in c.record.errors] == ["camera"]  # the record says why
+    assert c.record.moved_ticks  # it was acting on the images it got
+    last = c.record.halts[-1]
+    assert last["cause"] == "client exiting" and last["tick"] <= c.record.ticks
+    assert robot.mode is not RobotMode.READY  # stopping or stopped, not left running
+    robot.close()

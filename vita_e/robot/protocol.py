@@ -139,3 +139,25 @@ class Robot(Protocol):
 
     @property
     def retraction_done(self) -> bool: ...
+
+
+@runtime_checkable
+class SnapshotCamera(Protocol):
+    """Optional, for a robot whose camera images can be made off the control loop.
+
+    Rendering is the costly part of an observation (15-40 ms for one 224 x 224 image
+    on these CPUs, more while both models infer), too much for a 50 ms tick that must
+    also step the arm. :meth:`snapshot` is cheap and runs in the control loop, at the
+    instant the observation is of; :meth:`render_snapshot` makes the images from it,
+    on another thread (the real-time runtime's camera thread). A robot without these
+    is rendered in the loop with ``observe(render=True)``.
+    """
+
+    def snapshot(self) -> object:
+        """The state an observation needs, copied now (microseconds; control loop)."""
+        ...
+
+    def render_snapshot(self, snapshot: object) -> Observation:
+        """The observation of ``snapshot``, images included, exactly as ``observe`` would
+        have given it then. Call it from one thread at a time; not the control loop's."""
+        ...

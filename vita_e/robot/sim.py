@@ -20,8 +20,10 @@ Action rule (stated once, enforced here):
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
+import threading
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -124,8 +126,19 @@ class RobotConfig:
         return 1.0 / self.control_hz
 
 
+@dataclass(frozen=True, eq=False)
+class MujocoSnapshot:
+    """What :meth:`MujocoRobot.render_snapshot` renders: a private copy of the physics
+    state and the image-less observation taken with it."""
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    observation: Observation
+
+
 class MujocoRobot:
-    """Simulated arm + tabletop scene. Not thread-safe: drive it from one loop."""
+    """Simulated arm + tabletop scene. Not thread-safe: drive it from one loop (only
+    :meth:`render_snapshot` may run on another thread, the camera thread)."""
 
     def __init__(self, scene: SceneConfig, embodiment: EmbodimentSpec = PANDA,
                  config: RobotConfig | None = None) -> None:
@@ -135,6 +148,10 @@ class MujocoRobot:
         self._lower, self._upper = lim["lower"], lim["upper"]
         self._vmax, self._amax, self._home = lim["vmax"], lim["amax"], lim["home"]
         self._renderer: CameraRenderer | None = None
+        # snapshots (SnapshotCamera): spare MjData to copy into, and one renderer per
+        # rendering thread (a GL context is used by one thread at a time)
+        self._snapshot_data: list[mujoco.MjData] = []
+        self._snapshot_renderers = threading.local()
         # called after every physics step (measurements at physics resolution)
         self.substep_hook: Callable[[], None] | None = None
         self.scene = scene
@@ -147,6 +164,7 @@ class MujocoRobot:
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+        self._snapshot_data = []
         spec = build_scene_spec(scene, self._emb, self.config.cameras,
                                 physics_dt=self.config.physics_dt)
         self.model = spec.compile()
@@ -211,6 +229,7 @@ class MujocoRobot:
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+        self._snapshot_data.clear()
 
     def __enter__(self) -> MujocoRobot:
         return self
@@ -345,6 +364,35 @@ class MujocoRobot:
                            tick=self._tick, mode=self._mode, stopped=self.is_stopped())
 
     # ---------------------------------------------------------------- events
+
+    def snapshot(self) -> MujocoSnapshot:
+        """The physics state copied now, for :meth:`render_snapshot` on another thread
+        (:class:`~vita_e.robot.protocol.SnapshotCamera`): one ``mj_copyData``, ~15 us."""
+        data = self._snapshot_data.pop() if self._snapshot_data else mujoco.MjData(self.model)
+        mujoco.mj_copyData(data, self.model, self.data)
+        return MujocoSnapshot(self.model, data, self.observe(render=False))
+
+    def render_snapshot(self, snapshot: object) -> Observation:
+        """The images of ``snapshot`` (pixel for pixel what ``observe`` gave at that tick);
+        each calling thread renders with its own GL context."""
+        if not isinstance(snapshot, MujocoSnapshot):
+            raise TypeError(f"not a snapshot of a MujocoRobot: {type(snapshot).__name__}")
+        local = self._snapshot_renderers
+        renderer: CameraRenderer | None = getattr(local, "renderer", None)
+        if renderer is None or getattr(local, "model", None) is not snapshot.model:
+            if renderer is not None:
+                renderer.close()
+            renderer = local.renderer = CameraRenderer(snapshot.model)
+            local.model = snapshot.model
+        images: dict[str, np.ndarray] = {}
+        for key, (cam, size) in self.cameras.items():
+            img = renderer.render(snapshot.data, cam, size)
+            img.setflags(write=False)
+            images[key] = img
+        if snapshot.model is self.model:  # the scene was not rebuilt meanwhile: reuse it
+            self._snapshot_data.append(snapshot.data)
+        return dataclasses.replace(snapshot.observation, images=images)
+
     def _event(self, kind: str, detail: str = "", level: int = logging.INFO) -> None:
         ev = RobotEvent(tick=self._tick, time=self.time, kind=kind, detail=detail)
         self.events.append(ev)

@@ -34,6 +34,9 @@ class TickSample:
     mode: str
     lateness: float = 0.0  # real clock: how late the tick started (s)
     duration: float = 0.0  # real clock: wall time the tick's work took (s)
+    # real clock: CPU time the loop thread spent on it (s); far below ``duration``, the
+    # loop was waiting (for the GIL, or for a core)
+    cpu: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,8 @@ from vita_e.fsm.core import Core
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 from vita_e.fsm.trace import TraceWriter
-from vita_e.robot.protocol import Observation, Robot
+from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
+from vita_e.runtime.camera import CameraThread
 from vita_e.runtime.clock import Clock, RealClock, SimClock, freeze_heap, thaw_heap
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
@@ -70,6 +71,10 @@ class RuntimeConfig:
     # consecutive progress checks that must say [END] before the task counts as done
     # (one look at a frame where the toy is still held over the basket is not enough)
     end_confirmations: int = 4
+    # real clock: render camera images on a thread of their own when the robot can
+    # snapshot its state (SnapshotCamera); False renders them in the control loop, as
+    # before (the baseline of benchmarks/realtime_runtime.py)
+    render_off_loop: bool = True
 
     def __post_init__(self) -> None:
         if self.clock not in ("sim", "real"):
@@ -143,6 +148,9 @@ class Runtime:
         self.speech = SpeechChannel(timing.speech_words_per_second)
         self.record = RunRecord(self.period)
         self.record.speech = self.speech.segments
+        self._camera = CameraThread(robot) if (
+            self.config.clock == "real" and self.config.render_off_loop
+            and isinstance(robot, SnapshotCamera)) else None
         if self.config.clock == "real":
             self._warm_up()
         self.clock: Clock = RealClock() if self.config.clock == "real" else SimClock()
@@ -191,7 +199,8 @@ class Runtime:
         initialisation) take a few hundred ms; pay that before the clock starts."""
         from vita_e.policy.protocols import ControllerInput
 
-        obs = self._render()
+        # the camera thread makes its own GL context on its first render
+        obs = self._observe_by_camera(30.0) if self._camera is not None else self._render()
         image = obs.images["front"]
         for inst in self.instances.values():
             for _ in inst.controller.stream(ControllerInput(image, "", None)):
@@ -244,7 +253,7 @@ class Runtime:
         t = self.now
         start = self._wait_for_tick(t) if self.clock.realtime else self.clock.wait_until(t)
         lateness = start - t if self.clock.realtime else 0.0
-        wall0 = time.perf_counter()
+        wall0, cpu0 = time.perf_counter(), time.thread_time()
         for at, e in self._due_events(t):
             self._handle(e, at)
         if self._held and not self._busy_for_sequential():
@@ -266,10 +275,11 @@ class Runtime:
         if self.clock.realtime:
             self._serve_observations()
         if self.config.frame_every and self.tick % self.config.frame_every == 0:
-            self.frames.append(self._render().images["front"])
+            self._keep_frame(t)
         speed = float(np.max(np.abs(self.robot.observe(render=False).velocity)))
         self.record.ticks.append(TickSample(self.tick, t, drv.moved, drv.stopped, speed, drv.mode,
-                                            lateness, time.perf_counter() - wall0))
+                                            lateness, time.perf_counter() - wall0,
+                                            time.thread_time() - cpu0))
         self.tick += 1
 
     def close(self) -> None:
@@ -286,6 +296,8 @@ class Runtime:
         with self._obs_lock:
             for done, _ in self._obs_requests:
                 done.set()
+        if self._camera is not None:  # the frames asked for are rendered first
+            self._camera.close()
         if self._own_trace is not None:
             self._own_trace.close()
         if self.clock.realtime:  # _warm_up froze the heap (close runs once: _closed)
@@ -520,24 +532,26 @@ class Runtime:
     def _render(self) -> Observation:
         return self.robot.observe(render=True)
 
-    RENDER_BUDGET_S = 0.025  # serve an observation between ticks only if this much time is left
+    RENDER_BUDGET_S = 0.025  # in-loop rendering: serve between ticks only this far from one
 
     def _wait_for_tick(self, t: float) -> float:
-        """Real time: sleep until the tick, rendering for workers that ask meanwhile (only
-        while a render cannot delay the tick)."""
+        """Real time: sleep until the tick, serving workers that ask for an observation
+        meanwhile (a render in the loop only while it cannot delay the tick; a snapshot
+        for the camera thread at any time but the last 2 ms, where the clock spins)."""
+        budget = 0.002 if self._camera is not None else self.RENDER_BUDGET_S
         while True:
             left = t - self.clock.now()
             if left <= 0:
                 return self.clock.now()
-            if left > self.RENDER_BUDGET_S:
-                if self._obs_wanted.wait(timeout=left - self.RENDER_BUDGET_S):
+            if left > budget:
+                if self._obs_wanted.wait(timeout=left - budget):
                     self._obs_wanted.clear()
                     self._serve_observations()
                 continue
             return self.clock.wait_until(t)
 
     def _request_observation(self) -> Observation:
-        """Worker threads: wait for the control loop to render at the end of a tick."""
+        """Worker threads: wait for the control loop (or its camera thread) to observe."""
         done, box = threading.Event(), []
         with self._obs_lock:
             if self._closed:
@@ -546,16 +560,52 @@ class Runtime:
         self._obs_wanted.set()
         if not done.wait(timeout=2.0) or not box:
             raise RuntimeError("no observation within 2 s (control loop stopped?)")
+        if isinstance(box[0], BaseException):
+            raise RuntimeError(f"camera: {type(box[0]).__name__}: {box[0]}") from box[0]
         return box[0]
 
     def _serve_observations(self) -> None:
         with self._obs_lock:
             reqs, self._obs_requests = self._obs_requests, []
-        if reqs:
-            obs = self._render()
-            for done, box in reqs:
-                box.append(obs)
-                done.set()
+        if not reqs:
+            return
+        if self._camera is not None:
+            def deliver(obs: Observation | None, err: BaseException | None) -> None:
+                for done, box in reqs:
+                    box.append(obs if err is None else err)
+                    done.set()
+
+            self._camera.submit(deliver)
+            return
+        obs = self._render()
+        for done, box in reqs:
+            box.append(obs)
+            done.set()
+
+    def _observe_by_camera(self, timeout: float) -> Observation:
+        """An observation through the camera thread, waited for (warm-up only)."""
+        assert self._camera is not None
+        done, box = threading.Event(), []
+        self._camera.submit(lambda obs, err: (box.append(obs if err is None else err),
+                                              done.set()))
+        if not done.wait(timeout) or isinstance(box[0], BaseException):
+            raise RuntimeError(f"camera: no image within {timeout:.0f} s"
+                               f"{f' ({box[0]})' if box else ''}")
+        return box[0]
+
+    def _keep_frame(self, t: float) -> None:
+        """A frame for the video: rendered now (in the loop), or by the camera thread."""
+        if self._camera is None:
+            self.frames.append(self._render().images["front"])
+            return
+
+        def keep(obs: Observation | None, err: BaseException | None) -> None:
+            if obs is not None:
+                self.frames.append(obs.images["front"])
+            else:
+                self.record.notes.append((t, f"video frame not rendered: {err}"))
+
+        self._camera.submit(keep)
 
     # ---- ground truth for the record -------------------------------------------------
     def _start_judging(self, epoch: int, instruction: str) -> None:

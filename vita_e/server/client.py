@@ -38,7 +38,8 @@ from websockets.exceptions import ConnectionClosed, InvalidStatus, WebSocketExce
 from websockets.sync.client import ClientConnection, connect
 
 from vita_e.fsm import events as ev
-from vita_e.robot.protocol import Robot
+from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
+from vita_e.runtime.camera import CameraThread
 from vita_e.runtime.clock import RealClock, freeze_heap, thaw_heap
 from vita_e.runtime.robot_driver import RobotDriver
 from vita_e.scenario.schema import Step
@@ -135,6 +136,7 @@ class RobotClient:
         self._ids = 0
         self._closing = threading.Event()
         self._fatal: str | None = None
+        self._camera: CameraThread | None = None  # renders observations off the loop
         self._receiver: threading.Thread | None = None
         self._send_lock = threading.Lock()
 
@@ -283,6 +285,8 @@ class RobotClient:
         tl = Timeline(timeline, condition=_condition) if timeline else None
         adapter = _TimelineView(self)
         freeze_heap()  # no full garbage collection stalls the 20 Hz loop
+        if isinstance(self.robot, SnapshotCamera):
+            self._camera = CameraThread(self.robot)
         clock = RealClock()
         idle_since: float | None = None
         try:
@@ -310,6 +314,9 @@ class RobotClient:
                 elif tl is not None:
                     idle_since = None
         finally:
+            if self._camera is not None:
+                self._camera.close()
+                self._camera = None
             thaw_heap()
             self.close()
         return self.record
@@ -484,17 +491,27 @@ class RobotClient:
         self.tick += 1
         self.record.ticks = self.tick
         render = self.tick % obs_every == 0
-        obs = self.robot.observe(render=render)
+        obs = self.robot.observe(render=render and self._camera is None)
         speed = float(max(abs(float(v)) for v in obs.velocity)) if len(obs.velocity) else 0.0
         self._send(m.Report(tick=obs.tick, timestamp=time.perf_counter(), mode=str(drv.mode),
                             stopped=drv.stopped, moved=drv.moved, speed=speed,
                             executing=self.driver.buffer is not None, items=items))
         self._report_items = []
-        if render:
-            self._send(m.ObservationMsg(tick=obs.tick, timestamp=time.perf_counter(),
-                                        state=obs.state, velocity=obs.velocity,
-                                        images=dict(obs.images), mode=str(obs.mode.value),
-                                        stopped=obs.stopped))
+        if render and self._camera is not None:
+            self._camera.submit(self._send_observation)  # rendered and sent off the loop
+        elif render:
+            self._send_observation(obs, None)
+
+    def _send_observation(self, obs: Observation | None, err: BaseException | None) -> None:
+        if obs is None:  # the camera failed: the loop stops the robot and says why
+            self._fatal = f"camera: {type(err).__name__}: {err}"
+            self.record.errors.append({"t": round(self.t, 4), "code": "camera",
+                                       "message": self._fatal})
+            return
+        self._send(m.ObservationMsg(tick=obs.tick, timestamp=time.perf_counter(),
+                                    state=obs.state, velocity=obs.velocity,
+                                    images=dict(obs.images), mode=str(obs.mode.value),
+                                    stopped=obs.stopped))
 
     def _echo(self, line: str) -> None:
         if self.config.echo:
