@@ -3,16 +3,20 @@
 1. Workers: two controller calls back to back vs at once on two threads vs two
    processes (torch 1 thread each): does inference of the two models truly overlap?
 2. The 20 Hz loop while both models infer (a question answered during an action, a
-   stop, a switch), side by side in one run: the camera images rendered in the control
-   loop (the baseline) against on the camera thread (shipped), each trial under both in
-   turn: missed deadlines (a tick whose work overran the period, or that started a
+   stop, a switch), side by side in one run (``VARIANTS``, each trial under every variant
+   in turn): the camera images rendered in the control loop at CPython's 5 ms GIL switch
+   interval (the configuration before), against the camera thread at 1 ms with a new
+   frame per call, and with frames up to a tick old (shipped): missed deadlines (a tick whose work overran the period, or that started a
    period late), tick jitter (start lateness, p50 / p99 / max) and tick work (wall, and
    the loop thread's CPU time: the gap is waiting for the GIL or a core); each missed
    tick is listed with its scenario, seed, timing and any collection that overlapped it.
 3. Latency: stop (utterance -> commanded stop) against the controller's own decision
    latency + 1 tick; the e-stop input (model-free) in ticks; the voice answer while
-   acting against the idle voice answer (ratio).
-4. Garbage collection: a full collection with the two models loaded, with every object
+   acting against the idle voice answer (ratio), at the tick it starts playing and, not
+   tick-quantised, when its text was complete (the core speaks a reply once it is).
+4. The GIL: one tick of physics (25 ``mj_step`` calls) beside a thread running Python,
+   at the default switch interval against the runtime's.
+5. Garbage collection: a full collection with the two models loaded, with every object
    tracked (the baseline) against after ``gc.freeze()`` (what the real-time runtime does
    at start), and the longest collection pause during the real-time trials.
 
@@ -25,6 +29,7 @@ import argparse
 import gc
 import json
 import multiprocessing as mp
+import os
 import statistics
 import threading
 import time
@@ -141,6 +146,68 @@ def full_collection(repeats: int = 5) -> dict[str, float]:
             "ratio": unfrozen / max(frozen, 1e-9)}
 
 
+def _sched() -> tuple[float, float, float, float]:
+    """(this thread's on-CPU s, its run-queue wait s, the machine's steal s, the process's
+    major page faults) so far, from /proc (Linux; zeros elsewhere). Steal is time the
+    hypervisor gave our virtual CPUs to someone else; run-queue wait is time the thread
+    was ready but had no core; a major fault waited for the disk."""
+    try:
+        with open("/proc/thread-self/schedstat") as f:
+            on_cpu, runq, _ = (int(x) for x in f.read().split())
+        with open("/proc/stat") as f:
+            steal = int(f.readline().split()[8])
+        with open("/proc/self/stat") as f:
+            majflt = int(f.read().rsplit(")", 1)[1].split()[9])
+    except (OSError, ValueError, IndexError):
+        return 0.0, 0.0, 0.0, 0.0
+    return on_cpu * 1e-9, runq * 1e-9, steal / os.sysconf("SC_CLK_TCK"), float(majflt)
+
+
+class SchedProbe:
+    """Where a late or long tick's time went: the loop thread's on-CPU time, run-queue
+    wait and the machine's steal, over the wait before the tick and over its work (the
+    rest of the wall time: blocked, i.e. waiting for the GIL or sleeping). Patches
+    :class:`Runtime` for the benchmark only; each record gets ``probe[tick]``."""
+
+    def __enter__(self) -> SchedProbe:
+        from vita_e.runtime.runtime import Runtime
+
+        self._orig = (Runtime.step, Runtime._wait_for_tick)
+        step, wait = self._orig
+
+        def probed_wait(rt, t):
+            rt._probe_before = _sched()
+            start = wait(rt, t)
+            rt._probe_start = _sched()
+            return start
+
+        def probed_step(rt):
+            tick = rt.tick
+            step(rt)
+            if rt.clock.realtime and hasattr(rt, "_probe_start"):
+                end = _sched()
+                a, b = rt._probe_before, rt._probe_start
+                probe = rt.record.__dict__.setdefault("probe", {})
+                probe[tick] = {"wait": tuple(y - x for x, y in zip(a, b, strict=True)),
+                               "work": tuple(y - x for x, y in zip(b, end, strict=True))}
+
+        Runtime.step, Runtime._wait_for_tick = probed_step, probed_wait
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        from vita_e.runtime.runtime import Runtime
+
+        Runtime.step, Runtime._wait_for_tick = self._orig
+
+
+def _where(p: dict | None, key: str) -> str:
+    if not p:
+        return "not probed"
+    cpu, runq, steal = (x * 1e3 for x in p[key][:3])
+    return (f"on CPU {cpu:.1f}, run queue {runq:.1f}, machine steal {steal:.0f} ms, "
+            f"{p[key][3]:.0f} major page faults")
+
+
 class _Tally:
     """What one runtime configuration measured over the trials."""
 
@@ -150,11 +217,15 @@ class _Tally:
         self.cpu: list[float] = []
         self.missed: list[dict[str, object]] = []
         self.ticks = 0
+        self.major_faults = 0.0  # the process's, during the loops
+        self.trials_with_faults = 0
         self.stop: list[float] = []
         self.ctrl_decision: list[float] = []
         self.estop_ticks: list[float] = []
         self.voice_idle: list[float] = []
         self.voice_acting: list[float] = []
+        self.ready_idle: list[float] = []  # the answer's first words ready (not tick-quantised)
+        self.ready_acting: list[float] = []
         self.successes: dict[str, list[bool]] = {}
         self.why: dict[str, set[str]] = {}  # distinct reasons trials failed
         self.windows: list[tuple[float, float]] = []  # each trial's loop (perf_counter)
@@ -167,6 +238,9 @@ class _Tally:
         if not r.success:
             self.why.setdefault(name, set()).update(r.failures)
         period = rec.period
+        faults = sum(p["wait"][3] + p["work"][3] for p in rec.__dict__.get("probe", {}).values())
+        self.major_faults += faults
+        self.trials_with_faults += faults > 0
         for s in rec.ticks[2:]:
             self.lateness.append(s.lateness)
             self.duration.append(s.duration)
@@ -176,10 +250,13 @@ class _Tally:
                 b = a + s.lateness + s.duration
                 gcs = [f"gen {g} {d * 1e3:.0f} ms" for g, d, t0 in pauses.pauses
                        if t0 < b and t0 + d > a - period]
+                probe = rec.__dict__.get("probe", {}).get(s.tick)
                 self.missed.append({"scenario": name, "seed": seed, "tick": s.tick,
                                     "late_ms": round(s.lateness * 1e3, 1),
                                     "work_ms": round(s.duration * 1e3, 1),
-                                    "loop_cpu_ms": round(s.cpu * 1e3, 1), "collections": gcs})
+                                    "loop_cpu_ms": round(s.cpu * 1e3, 1), "collections": gcs,
+                                    "before_tick": _where(probe, "wait"),
+                                    "during_tick": _where(probe, "work")})
             self.ticks += 1
         for inp in rec.inputs:
             if inp.kind == "estop":
@@ -200,6 +277,11 @@ class _Tally:
             if d.outcome == "answered" and started is not None:
                 acting = any(t <= inp.t for _, _, t in rec.loops.values())
                 (self.voice_acting if acting else self.voice_idle).append(started - inp.t)
+                # what let it start: the latest of the turn's pieces handled in that tick
+                tick = round(started / rec.period)
+                ready = max(e.arrived for e in rec.events if isinstance(e.item, ev.ModelOutput)
+                            and e.item.turn == d.turn and e.tick == tick and e.arrived is not None)
+                (self.ready_acting if acting else self.ready_idle).append(ready - inp.t)
 
     def summary(self, pauses: GcPauses) -> dict[str, object]:
         lat, dur, cpu = (np.asarray(x) * 1e3 for x in (self.lateness, self.duration, self.cpu))
@@ -212,6 +294,8 @@ class _Tally:
 
         return {
             "ticks": self.ticks, "missed_deadlines": len(self.missed), "missed": self.missed,
+            "major_faults": self.major_faults, "trials_with_major_faults": self.trials_with_faults,
+            "trials": sum(len(v) for v in self.successes.values()),
             "lateness_ms": pct(lat), "tick_work_ms": pct(dur), "loop_cpu_ms": pct(cpu),
             "ticks_over_half_period": int((dur > 25.0).sum()),
             "stop_s": self.stop, "stop_decision_s": self.ctrl_decision,
@@ -221,6 +305,9 @@ class _Tally:
             "voice_idle_s": self.voice_idle, "voice_acting_s": self.voice_acting,
             "voice_ratio": (statistics.median(self.voice_acting) / statistics.median(self.voice_idle)
                             if self.voice_idle and self.voice_acting else None),
+            "ready_idle_s": self.ready_idle, "ready_acting_s": self.ready_acting,
+            "ready_ratio": (statistics.median(self.ready_acting) / statistics.median(self.ready_idle)
+                            if self.ready_idle and self.ready_acting else None),
             "success": {k: f"{sum(v)}/{len(v)}" for k, v in self.successes.items()},
             "failures": {k: sorted(v) for k, v in self.why.items()},
             "gc": {"collections": len(inside), "longest_ms": longest[1] * 1e3,
@@ -228,10 +315,59 @@ class _Tally:
         }
 
 
-VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline
-    "render in the loop": {"render_off_loop": False},
-    "camera thread (shipped)": {"render_off_loop": True},
+VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline, the last ships
+    "render in the loop, 5 ms GIL switch (before)": {"render_off_loop": False,
+                                                     "switch_interval_s": None,
+                                                     "frame_reuse_ticks": 0},
+    "camera thread, 1 ms GIL switch, a new frame per call": {"frame_reuse_ticks": 0},
+    "camera thread, 1 ms GIL switch, frames up to a tick old (shipped)": {},
 }
+
+
+def gil_convoy(ticks: int = 40) -> dict[str, float]:
+    """One tick of physics (25 ``mj_step`` calls, each releasing the GIL) beside a thread
+    that runs pure Python, at CPython's default switch interval against the runtime's."""
+    import sys
+
+    from vita_e.robot.episode import episode_scene
+    from vita_e.robot.sim import MujocoRobot
+    from vita_e.robot.tasks import get_task
+    from vita_e.runtime import RuntimeConfig
+
+    robot = MujocoRobot(episode_scene(get_task("pick up the can", "instruction"), 0))
+    stop = threading.Event()
+
+    def spin() -> None:
+        x = 0
+        while not stop.is_set():
+            x += 1
+
+    def timed() -> list[float]:
+        out = []
+        for _ in range(ticks):
+            t0 = time.perf_counter()
+            robot.step(None)
+            out.append(time.perf_counter() - t0)
+        return out
+
+    old = sys.getswitchinterval()
+    alone = timed()
+    th = threading.Thread(target=spin, daemon=True)
+    th.start()
+    result = {"alone_ms": float(np.median(alone) * 1e3)}
+    try:
+        for name, interval in (("default", 0.005),
+                               ("runtime", RuntimeConfig().switch_interval_s or old)):
+            sys.setswitchinterval(interval)
+            ts = np.asarray(timed()) * 1e3
+            result[f"{name}_interval_ms"] = interval * 1e3
+            result[f"{name}_median_ms"], result[f"{name}_max_ms"] = float(np.median(ts)), float(ts.max())
+    finally:
+        sys.setswitchinterval(old)
+        stop.set()
+        th.join()
+        robot.close()
+    return result
 
 
 def realtime(trials: int, models: tuple[ModelInstance, ModelInstance],
@@ -248,7 +384,7 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance],
                 for v, kw in variants.items()}
     tallies = {v: _Tally() for v in variants}
     try:
-        with GcPauses() as pauses:
+        with GcPauses() as pauses, SchedProbe():
             for name in names:
                 scn = load_scenario(scn_dir / name)
                 for seed in range(trials):
@@ -268,11 +404,13 @@ def realtime(trials: int, models: tuple[ModelInstance, ModelInstance],
 def _print_variant(name: str, rt: dict, trials: int) -> None:
     med = statistics.median
     print(f"{name}: real-time loop over {rt['ticks']} ticks ({trials} trials x 4 scenarios)")
-    print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}")
+    print(f"  missed 20 Hz deadlines: {rt['missed_deadlines']}; major page faults during the "
+          f"loops: {rt['major_faults']:.0f}, in {rt['trials_with_major_faults']} of {rt['trials']} trials")
     for m in rt["missed"]:
         print(f"    missed: {m['scenario']} seed {m['seed']} tick {m['tick']}: started "
               f"{m['late_ms']} ms late, work {m['work_ms']} ms (loop CPU {m['loop_cpu_ms']} ms); "
               f"collections overlapping: {', '.join(m['collections']) or 'none'}")
+        print(f"      the wait before it: {m['before_tick']}; its work: {m['during_tick']}")
     lm, tw, lc = rt["lateness_ms"], rt["tick_work_ms"], rt["loop_cpu_ms"]
     print(f"  tick start lateness p50 {lm['p50']:.2f} ms, p99 {lm['p99']:.2f} ms, max {lm['max']:.2f} ms")
     print(f"  tick work p50 {tw['p50']:.2f} ms, p99 {tw['p99']:.2f} ms, max {tw['max']:.2f} ms "
@@ -286,7 +424,9 @@ def _print_variant(name: str, rt: dict, trials: int) -> None:
         print(f"  e-stop input -> category-0 stop: max {max(rt['estop_ticks'])} tick(s)")
     if rt["voice_ratio"] is not None:
         print(f"  voice answer idle median {med(rt['voice_idle_s']) * 1e3:.0f} ms, while acting "
-              f"{med(rt['voice_acting_s']) * 1e3:.0f} ms: ratio {rt['voice_ratio']:.2f}x")
+              f"{med(rt['voice_acting_s']) * 1e3:.0f} ms: ratio {rt['voice_ratio']:.2f}x (at the "
+              f"tick it starts); its first words ready idle {med(rt['ready_idle_s']) * 1e3:.0f} ms, "
+              f"while acting {med(rt['ready_acting_s']) * 1e3:.0f} ms: ratio {rt['ready_ratio']:.2f}x")
     g = rt["gc"]
     print(f"  garbage collections while the loops ran: {g['collections']}, longest "
           f"{g['longest_ms']:.1f} ms (generation {g['longest_generation']})")
@@ -306,22 +446,29 @@ def main() -> None:
     from vita_e.scenario.runner import load_models
 
     ov = overlap(args.calls)
+    convoy = gil_convoy()
     models = load_models(args.controller, args.expert, threads=1)
     full = full_collection()
     rt = realtime(args.trials, models)
     if args.json:
-        print(json.dumps({"overlap": ov, "gc_full_collection": full, "realtime": rt}))
+        print(json.dumps({"overlap": ov, "gil_convoy": convoy, "gc_full_collection": full,
+                          "realtime": rt}))
         return
     print(f"workers ({args.calls} controller calls per model, torch 1 thread each)")
     print(f"  back to back {ov['serial_s']:.2f} s | two threads {ov['threads_s']:.2f} s "
           f"(speed-up {ov['threads_speedup']:.2f}x) | two processes {ov['process_each_s']:.2f} s "
           f"(speed-up {ov['process_speedup']:.2f}x)")
+    print(f"one tick of physics (25 mj_step): alone {convoy['alone_ms']:.1f} ms; beside a thread "
+          f"running Python: {convoy['default_median_ms']:.1f} ms median, {convoy['default_max_ms']:.1f} "
+          f"max at the default {convoy['default_interval_ms']:.0f} ms GIL switch interval | "
+          f"{convoy['runtime_median_ms']:.1f} / {convoy['runtime_max_ms']:.1f} ms at the runtime's "
+          f"{convoy['runtime_interval_ms']:g} ms")
     print(f"full garbage collection, models loaded ({full['objects']:,} objects): "
           f"{full['full_ms']:.1f} ms all tracked | {full['frozen_ms']:.2f} ms after gc.freeze() "
           f"(the baseline walks them all; frozen, only new objects)")
     for name, result in rt.items():
         _print_variant(name, result, args.trials)
-    (base, b), (ours, o) = rt.items()
+    (base, b), *_, (ours, o) = rt.items()
     bw, ow = b["tick_work_ms"], o["tick_work_ms"]
     print(f"{ours} vs {base}: missed deadlines {o['missed_deadlines']} vs {b['missed_deadlines']}; "
           f"tick work p99 {bw['p99'] / ow['p99']:.1f}x lower, max {bw['max'] / ow['max']:.1f}x lower")

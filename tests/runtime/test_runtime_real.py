@@ -3,6 +3,7 @@ waits for a model, cancellation within one piece, and a hung model."""
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
 
@@ -132,6 +133,32 @@ def test_nested_freezes_thaw_when_the_last_loop_ends() -> None:
     assert gc.get_freeze_count() == 0
 
 
+def test_a_real_time_run_tightens_the_gil_switch_interval_and_puts_it_back(robot) -> None:
+    import sys
+
+    import pytest
+
+    from vita_e.runtime.clock import restore_switch_interval, set_switch_interval
+
+    before = sys.getswitchinterval()
+    models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.001), DriftExpert())
+                   for _ in range(2))
+    with Runtime(models, robot, config=REAL) as rt:
+        rt.run_for(0.1)
+        assert sys.getswitchinterval() == pytest.approx(REAL.switch_interval_s)
+        set_switch_interval(0.002)  # a second loop in the process keeps the tighter one
+        assert sys.getswitchinterval() == pytest.approx(REAL.switch_interval_s)
+        restore_switch_interval()
+        assert sys.getswitchinterval() == pytest.approx(REAL.switch_interval_s)
+    assert sys.getswitchinterval() == before
+    with Runtime(models, robot, config=RuntimeConfig(clock="real",
+                                                     switch_interval_s=None)) as rt:
+        rt.run_for(0.05)
+        assert sys.getswitchinterval() == before  # left alone
+    with pytest.raises(ValueError, match="switch_interval_s 0 must be"):
+        RuntimeConfig(switch_interval_s=0)
+    with pytest.raises(ValueError, match="frame_reuse_ticks -1 must be"):
+        RuntimeConfig(frame_reuse_ticks=-1)
 
 
 class _RenderSpy(MujocoRobot):
@@ -200,3 +227,64 @@ def test_a_failing_camera_is_a_fault_of_the_model_that_looked_and_the_arm_stops(
     assert not any(s.moving for s in rt.record.ticks)  # no chunk ever ran
     assert robot.is_stopped()
     robot.close()
+
+
+class _AgeNotingRuntime(Runtime):
+    """The runtime, noting for each observation a worker got the robot's tick when it
+    asked and the frame's own tick (a spy for the frame-reuse test)."""
+
+    def __init__(self, *a, **kw) -> None:
+        self.ages: list[tuple[int, int]] = []
+        super().__init__(*a, **kw)
+
+    def _request_observation(self):
+        asked = self.robot.observe(render=False).tick
+        obs = super()._request_observation()
+        self.ages.append((asked, obs.tick))
+        return obs
+
+
+def test_a_frame_handed_to_a_worker_is_at_most_the_allowed_ticks_old() -> None:
+    for reuse in (0, 1):
+        robot = _RenderSpy(make_scene(["can", "toy", "basket"], seed=1), config=SMALL)
+        models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.002),
+                                     DriftExpert(delay_s=0.01)) for _ in range(2))
+        cfg = RuntimeConfig(clock="real", frame_reuse_ticks=reuse)
+        with _AgeNotingRuntime(models, robot, config=cfg) as rt:
+            rt.say("pick up the can")
+            rt.run_for(0.6)
+            for _ in range(3):
+                rt.say("what do you see")
+                rt.run_for(0.3)
+        assert len(rt.ages) >= 8
+        # a frame is never older than ``reuse`` ticks when it is handed over, nor from the
+        # future (a render may finish a tick after it was asked for)
+        assert all(asked - reuse <= tick <= asked + 1 for asked, tick in rt.ages), rt.ages
+        robot.close()
+
+
+def test_the_newest_frame_is_handed_over_only_while_it_is_a_tick_old() -> None:
+    robot = _RenderSpy(make_scene(["can"], seed=1), config=SMALL)
+    models = tuple(ModelInstance(SlowController(dict(REPLIES)), DriftExpert()) for _ in range(2))
+    with Runtime(models, robot, config=REAL) as rt:
+        rt.run_for(0.1)  # robot tick 2
+        got: list = []
+
+        def ask() -> None:
+            got.append(rt._request_observation())
+
+        for frame_tick, reused in ((2, True), (1, True), (0, False)):
+            frame = dataclasses.replace(robot.observe(render=False), tick=frame_tick)
+            rt._camera.latest = frame
+            renders = len(robot.snapshot_renders)
+            th = threading.Thread(target=ask)
+            th.start()
+            while not rt._obs_requests:
+                time.sleep(0.001)
+            rt._serve_observations()
+            th.join(5.0)
+            assert (got[-1] is frame) == reused
+            assert len(robot.snapshot_renders) == renders + (not reused)
+            assert got[-1].tick == (frame_tick if reused else 2)
+    robot.close()
+

@@ -5,7 +5,8 @@ loop it shared the 50 ms tick with the arm's physics steps. The loop now only ta
 snapshot (:class:`~vita_e.robot.protocol.SnapshotCamera`, microseconds) when a model
 worker asks for an observation; this thread renders it, with the GIL released inside
 MuJoCo, and hands the observation over. Requests are served in order, so frames kept
-for the video stay in tick order.
+for the video stay in tick order. :attr:`CameraThread.latest` is the newest image made,
+for a caller content with a frame a tick old (a camera's latest frame).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ class CameraThread:
     def __init__(self, robot: SnapshotCamera) -> None:
         self._robot = robot
         self._work: queue.Queue[tuple[object, Deliver] | None] = queue.Queue()
+        self.latest: Observation | None = None  # the newest rendered observation
         self._thread = threading.Thread(target=self._run, name="camera", daemon=True)
         self._thread.start()
 
@@ -50,6 +52,7 @@ class CameraThread:
             except Exception as exc:  # noqa: BLE001 - the worker that asked reports it
                 deliver(None, exc)
             else:
+                self.latest = obs
                 deliver(obs, None)
 
 

@@ -9,6 +9,7 @@ workers run for as long as they really take.
 from __future__ import annotations
 
 import gc
+import sys
 import threading
 import time
 from typing import Protocol
@@ -99,4 +100,34 @@ def thaw_heap() -> None:
             gc.unfreeze()
 
 
-__all__ = ["Clock", "SimClock", "RealClock", "freeze_heap", "thaw_heap"]
+_SWITCH: list[float] = []  # the interval before each loop that set one (set/restore_switch_interval)
+
+
+def set_switch_interval(seconds: float) -> None:
+    """Before a real-time loop: how long a thread that wants the GIL waits before the
+    holder is made to let go (CPython's default is 5 ms).
+
+    MuJoCo releases the GIL in every ``mj_step`` (25 per tick) and the loop sleeps
+    between ticks, so the loop takes the GIL back dozens of times a tick. While a model
+    thread runs Python between its torch kernels, each of those can wait the whole
+    interval: a tick of 25 physics steps took 124 ms beside a busy Python thread at 5 ms,
+    and 4-10 ms at 0.5 ms. Restore it with :func:`restore_switch_interval`; nested loops
+    keep the tightest and the last one out puts the first one's back.
+    """
+    with _FREEZE_LOCK:
+        current = sys.getswitchinterval()
+        _SWITCH.append(current)
+        sys.setswitchinterval(min(seconds, current))
+
+
+def restore_switch_interval() -> None:
+    """The loop that called :func:`set_switch_interval` ended."""
+    with _FREEZE_LOCK:
+        if _SWITCH:
+            previous = _SWITCH.pop()
+            if not _SWITCH:
+                sys.setswitchinterval(previous)
+
+
+__all__ = ["Clock", "SimClock", "RealClock", "freeze_heap", "thaw_heap",
+           "set_switch_interval", "restore_switch_interval"]

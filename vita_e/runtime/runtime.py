@@ -36,7 +36,15 @@ from vita_e.fsm.spec import Spec, load_spec
 from vita_e.fsm.trace import TraceWriter
 from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
 from vita_e.runtime.camera import CameraThread
-from vita_e.runtime.clock import Clock, RealClock, SimClock, freeze_heap, thaw_heap
+from vita_e.runtime.clock import (
+    Clock,
+    RealClock,
+    SimClock,
+    freeze_heap,
+    restore_switch_interval,
+    set_switch_interval,
+    thaw_heap,
+)
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
 from vita_e.runtime.robot_driver import DriverTick, RobotDriver
@@ -75,12 +83,24 @@ class RuntimeConfig:
     # snapshot its state (SnapshotCamera); False renders them in the control loop, as
     # before (the baseline of benchmarks/realtime_runtime.py)
     render_off_loop: bool = True
+    # real clock: the interpreter's GIL switch interval while the loop runs (CPython's
+    # default is 5 ms, the longest the loop can wait each time it takes the GIL back
+    # from a model thread; see clock.set_switch_interval); None leaves it alone
+    switch_interval_s: float | None = 0.001
+    # real clock, camera thread: a worker may get the newest frame if it is at most this
+    # many ticks old, as from a camera's frame buffer, instead of waiting for a render
+    # (0: always a new one). A chunk's time alignment uses the frame's own tick.
+    frame_reuse_ticks: int = 1
 
     def __post_init__(self) -> None:
         if self.clock not in ("sim", "real"):
             raise ValueError(f"clock {self.clock!r} must be 'sim' or 'real'")
         if self.mode not in MODES:
             raise ValueError(f"mode {self.mode!r} must be one of {', '.join(MODES)}")
+        if self.frame_reuse_ticks < 0:
+            raise ValueError(f"frame_reuse_ticks {self.frame_reuse_ticks} must be >= 0")
+        if self.switch_interval_s is not None and not 0 < self.switch_interval_s <= 0.1:
+            raise ValueError(f"switch_interval_s {self.switch_interval_s!r} must be in (0, 0.1] s")
 
 
 class RobotLink(Protocol):
@@ -208,6 +228,8 @@ class Runtime:
             cond = inst.controller.condition(image, "pick up the can")
             inst.expert.act(cond, obs.state)
         freeze_heap()  # no full garbage collection stalls the loop; close() thaws it
+        if self.config.switch_interval_s is not None:  # close() restores it
+            set_switch_interval(self.config.switch_interval_s)
 
     # ---- user input ----------------------------------------------------------------
     def say(self, text: str, label: str | None = None) -> int:
@@ -302,6 +324,8 @@ class Runtime:
             self._own_trace.close()
         if self.clock.realtime:  # _warm_up froze the heap (close runs once: _closed)
             thaw_heap()
+            if self.config.switch_interval_s is not None:
+                restore_switch_interval()
 
     def __enter__(self) -> Runtime:
         return self
@@ -570,6 +594,15 @@ class Runtime:
         if not reqs:
             return
         if self._camera is not None:
+            fresh = self._camera.latest
+            if fresh is not None and self.config.frame_reuse_ticks > 0 and (
+                    self.robot.observe(render=False).tick - fresh.tick
+                    <= self.config.frame_reuse_ticks):
+                for done, box in reqs:
+                    box.append(fresh)
+                    done.set()
+                return
+
             def deliver(obs: Observation | None, err: BaseException | None) -> None:
                 for done, box in reqs:
                     box.append(obs if err is None else err)

@@ -40,13 +40,22 @@ from websockets.sync.client import ClientConnection, connect
 from vita_e.fsm import events as ev
 from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
 from vita_e.runtime.camera import CameraThread
-from vita_e.runtime.clock import RealClock, freeze_heap, thaw_heap
+from vita_e.runtime.clock import (
+    RealClock,
+    freeze_heap,
+    restore_switch_interval,
+    set_switch_interval,
+    thaw_heap,
+)
 from vita_e.runtime.robot_driver import RobotDriver
 from vita_e.scenario.schema import Step
 from vita_e.server import messages as m
 from vita_e.server.wire import ProtocolError, decode, encode
 
 log = logging.getLogger("vita_e.client")
+
+
+CLIENT_SWITCH_INTERVAL_S = 0.001  # the GIL switch interval while the loop runs (RuntimeConfig)
 
 
 class ClientError(RuntimeError):
@@ -285,6 +294,7 @@ class RobotClient:
         tl = Timeline(timeline, condition=_condition) if timeline else None
         adapter = _TimelineView(self)
         freeze_heap()  # no full garbage collection stalls the 20 Hz loop
+        set_switch_interval(CLIENT_SWITCH_INTERVAL_S)  # as the runtime's loop
         if isinstance(self.robot, SnapshotCamera):
             self._camera = CameraThread(self.robot)
         clock = RealClock()
@@ -318,6 +328,7 @@ class RobotClient:
                 self._camera.close()
                 self._camera = None
             thaw_heap()
+            restore_switch_interval()
             self.close()
         return self.record
 
