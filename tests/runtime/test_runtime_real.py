@@ -28,15 +28,20 @@ def _overlap(a: dict, b: dict) -> float:
     return min(a["end"], b["end"]) - max(a["start"], b["start"])
 
 
+def _act_then_ask(rt: Runtime, ask_s: float, questions: int = 3) -> None:
+    """A task, then questions while it runs (both models busy at once)."""
+    rt.say("pick up the can")
+    rt.run_for(0.6)
+    for _ in range(questions):
+        rt.say("what do you see")
+        rt.run_for(ask_s)
+
+
 def test_both_models_infer_at_once_while_the_loop_keeps_its_rate(robot) -> None:
     models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.006),
                                  DriftExpert(delay_s=0.03)) for _ in range(2))
     with Runtime(models, robot, config=REAL) as rt:
-        rt.say("pick up the can")
-        rt.run_for(0.6)
-        for _ in range(3):
-            rt.say("what do you see")
-            rt.run_for(0.4)
+        _act_then_ask(rt, 0.4)
     chunks = [c for c in rt.record.calls if c["kind"] == "chunk"]
     turns = [c for c in rt.record.calls if c["kind"] == "turn" and c["start"] > 0.5]
     assert chunks and turns
@@ -251,11 +256,7 @@ def test_a_frame_handed_to_a_worker_is_at_most_the_allowed_ticks_old() -> None:
                                      DriftExpert(delay_s=0.01)) for _ in range(2))
         cfg = RuntimeConfig(clock="real", frame_reuse_ticks=reuse)
         with _AgeNotingRuntime(models, robot, config=cfg) as rt:
-            rt.say("pick up the can")
-            rt.run_for(0.6)
-            for _ in range(3):
-                rt.say("what do you see")
-                rt.run_for(0.3)
+            _act_then_ask(rt, 0.3)
         assert len(rt.ages) >= 8
         # a frame is never older than ``reuse`` ticks when it is handed over, nor from the
         # future (a render may finish a tick after it was asked for)
