@@ -6,8 +6,9 @@
    stop, a switch), side by side in one run (``VARIANTS``, each trial under every variant
    in turn): the camera images rendered in the control loop at CPython's 5 ms GIL switch
    interval (the configuration before), against the camera thread at 1 ms with a new
-   frame per call, and with frames up to a tick old (shipped): missed deadlines (a tick whose work overran the period, or that started a
-   period late), tick jitter (start lateness, p50 / p99 / max) and tick work (wall, and
+   frame per call, with frames up to a tick old (shipped), and that with each model in a
+   process of its own (``workers="process"``; ``--variants`` picks some): missed
+   deadlines (a tick whose work overran the period, or that started a period late), tick jitter (start lateness, p50 / p99 / max) and tick work (wall, and
    the loop thread's CPU time: the gap is waiting for the GIL or a core); each missed
    tick is listed with its scenario, seed, timing and any collection that overlapped it.
 3. Latency: stop (utterance -> commanded stop) against the controller's own decision
@@ -20,7 +21,7 @@
    tracked (the baseline) against after ``gc.freeze()`` (what the real-time runtime does
    at start), and the longest collection pause during the real-time trials.
 
-    MUJOCO_GL=egl python benchmarks/realtime_runtime.py [--trials 5] [--json]
+    MUJOCO_GL=egl python benchmarks/realtime_runtime.py [--trials 5] [--variants 3,4] [--json]
 """
 
 from __future__ import annotations
@@ -315,12 +316,13 @@ class _Tally:
         }
 
 
-VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline, the last ships
+VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline
     "render in the loop, 5 ms GIL switch (before)": {"render_off_loop": False,
                                                      "switch_interval_s": None,
                                                      "frame_reuse_ticks": 0},
     "camera thread, 1 ms GIL switch, a new frame per call": {"frame_reuse_ticks": 0},
     "camera thread, 1 ms GIL switch, frames up to a tick old (shipped)": {},
+    "the same, each model in a process of its own": {"workers": "process"},
 }
 
 
@@ -440,6 +442,10 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=5)
     ap.add_argument("--calls", type=int, default=20)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--variants", default=None,
+                    help="comma-separated numbers of the variants to run (1 = the first; "
+                         "default: all): " + "; ".join(f"{i} {v}" for i, v in
+                                                        enumerate(VARIANTS, 1)))
     ap.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     ap.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     args = ap.parse_args()
@@ -449,7 +455,14 @@ def main() -> None:
     convoy = gil_convoy()
     models = load_models(args.controller, args.expert, threads=1)
     full = full_collection()
-    rt = realtime(args.trials, models)
+    variants = VARIANTS
+    if args.variants:
+        try:
+            picked = [list(VARIANTS)[int(i) - 1] for i in args.variants.split(",")]
+        except (ValueError, IndexError):
+            ap.error(f"--variants {args.variants!r}: numbers 1-{len(VARIANTS)}, comma-separated")
+        variants = {v: VARIANTS[v] for v in picked}
+    rt = realtime(args.trials, models, variants)
     if args.json:
         print(json.dumps({"overlap": ov, "gil_convoy": convoy, "gc_full_collection": full,
                           "realtime": rt}))

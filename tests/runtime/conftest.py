@@ -105,3 +105,60 @@ def robot() -> MujocoRobot:
     r = MujocoRobot(make_scene(["can", "toy", "basket"], seed=1), config=SMALL)
     yield r
     r.close()
+
+
+class StampingController(SlowController):
+    """Test double for a model in a worker process: appends the wall time
+    (``time.perf_counter``, one clock for every process on the machine) of each piece it
+    yields to ``stamp_file``, so the parent can see when the child computed."""
+
+    def __init__(self, replies, stamp_file: str, **kw) -> None:
+        super().__init__(replies, **kw)
+        self.stamp_file = stamp_file
+
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        for piece in super().stream(inp):
+            with open(self.stamp_file, "a", encoding="utf-8") as f:
+                f.write(f"{os.getpid()} {time.perf_counter()!r} {inp.text}\n")
+            yield piece
+
+
+class SleepingController(ScriptedController):
+    """Test double: on ``hang`` sleeps ``hang_s`` (a model stuck past its deadline that
+    nothing can release; a process worker's child is killed at close)."""
+
+    def __init__(self, replies, hang_s: float = 30.0, **kw) -> None:
+        super().__init__(replies, **kw)
+        self.hang_s = hang_s
+
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        if inp.text == "hang":
+            time.sleep(self.hang_s)
+        yield from super().stream(inp)
+
+
+class UnloadableController(ScriptedController):
+    """Test double: pickles, but fails to load in a worker process (a model whose
+    checkpoint is missing on the other side)."""
+
+    def __setstate__(self, state: dict) -> None:
+        raise RuntimeError("checkpoint not found")
+
+
+class SeedNotingExpert(DriftExpert):
+    """Test double: a drifting expert with a noise generator (``generator``, the
+    attribute a scenario session seeds per trial) that appends the generator's seed to
+    ``seed_file`` on every chunk, so the parent can see what a worker process used."""
+
+    def __init__(self, seed_file: str, **kw) -> None:
+        import torch
+
+        super().__init__(**kw)
+        self.seed_file = seed_file
+        self.generator = torch.Generator()
+
+    def act(self, condition: object, state: np.ndarray,
+            should_stop: Callable[[], bool] | None = None) -> np.ndarray | None:
+        with open(self.seed_file, "a", encoding="utf-8") as f:
+            f.write(f"{self.generator.initial_seed()}\n")
+        return super().act(condition, state, should_stop)

@@ -145,6 +145,16 @@ class TorchController:
         v = self.cfg.vocab
         self.bos, self.eos, self.pad = v.index("<bos>"), v.index("<eos>"), v.index("<pad>")
 
+    def __getstate__(self) -> dict[str, object]:
+        """For a model worker process: everything but the lock (a new one there)."""
+        state = self.__dict__.copy()
+        del state["_lock"]
+        return state
+
+    def __setstate__(self, state: dict[str, object]) -> None:
+        self.__dict__.update(state)
+        self._lock = threading.Lock()
+
     @classmethod
     def load(cls, path: str | Path | None = None, **kw: object) -> TorchController:
         path = path or DEFAULT_CHECKPOINT

@@ -46,6 +46,11 @@ class TextEncoder:
         for p in self.model.parameters():
             p.requires_grad_(False)
 
+    def __reduce__(self) -> tuple[object, tuple[()]]:
+        """Pickled by reference (a model worker process, ``workers="process"``): the
+        receiving process loads its own frozen copy from the package, once."""
+        return shared_text_encoder, ()
+
     @torch.no_grad()
     def encode(self, texts: Sequence[str], batch: int = 256) -> tuple[np.ndarray, np.ndarray]:
         """``(N, MAX_TOKENS, 384)`` float16 states and ``(N, MAX_TOKENS)`` bool mask."""

@@ -22,7 +22,7 @@ import heapq
 import itertools
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any, Literal, Protocol
@@ -46,6 +46,7 @@ from vita_e.runtime.clock import (
     thaw_heap,
 )
 from vita_e.runtime.latency import LatencyModel
+from vita_e.runtime.process_worker import ModelProcess, ProcessWorker, start_processes
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
 from vita_e.runtime.robot_driver import DriverTick, RobotDriver
 from vita_e.runtime.speech import SpeechChannel
@@ -56,6 +57,7 @@ from vita_e.runtime.workers import (
     ThreadWorker,
     run_chunk,
     run_turn,
+    warm_up,
 )
 
 Mode = Literal["dual", "sequential", "chunk_halt"]
@@ -91,6 +93,9 @@ class RuntimeConfig:
     # many ticks old, as from a camera's frame buffer, instead of waiting for a render
     # (0: always a new one). A chunk's time alignment uses the frame's own tick.
     frame_reuse_ticks: int = 1
+    # real clock: each model instance computes on a thread of this process, or in a
+    # process of its own (its own interpreter and GIL: see runtime.process_worker)
+    workers: Literal["thread", "process"] = "thread"
 
     def __post_init__(self) -> None:
         if self.clock not in ("sim", "real"):
@@ -99,6 +104,11 @@ class RuntimeConfig:
             raise ValueError(f"mode {self.mode!r} must be one of {', '.join(MODES)}")
         if self.frame_reuse_ticks < 0:
             raise ValueError(f"frame_reuse_ticks {self.frame_reuse_ticks} must be >= 0")
+        if self.workers not in ("thread", "process"):
+            raise ValueError(f"workers {self.workers!r} must be 'thread' or 'process'")
+        if self.workers == "process" and self.clock != "real":
+            raise ValueError("workers 'process' needs clock 'real' (the simulated clock runs "
+                             "the models inline)")
         if self.switch_interval_s is not None and not 0 < self.switch_interval_s <= 0.1:
             raise ValueError(f"switch_interval_s {self.switch_interval_s!r} must be in (0, 0.1] s")
 
@@ -145,10 +155,14 @@ class Runtime:
     def __init__(self, models: Sequence[ModelInstance], robot: Robot, *,
                  config: RuntimeConfig | None = None, spec: Spec | None = None,
                  trace: str | Path | IO[str] | None = None, link: RobotLink | None = None,
-                 on_command: CommandHook | None = None) -> None:
+                 on_command: CommandHook | None = None,
+                 processes: Mapping[str, ModelProcess] | None = None) -> None:
         """``link``: how chunks and stops reach the robot (default: a :class:`RobotDriver`
         on ``robot`` in this process). ``on_command(command, runtime)`` is called after each
-        command the core gives has been carried out (the server forwards speech with it)."""
+        command the core gives has been carried out (the server forwards speech with it).
+        ``processes``: with ``workers="process"``, children already running the two
+        instances (``{"I": ..., "II": ...}`` from :func:`start_processes`), used and left
+        running (the caller stops them); by default the runtime starts its own."""
         if len(models) != 2:
             raise ValueError(f"the runtime needs two model instances (I and II), got {len(models)}")
         self.config = config or RuntimeConfig()
@@ -171,6 +185,11 @@ class Runtime:
         self._camera = CameraThread(robot) if (
             self.config.clock == "real" and self.config.render_off_loop
             and isinstance(robot, SnapshotCamera)) else None
+        self._processes: dict[str, ModelProcess] = dict(processes or {})
+        self._own_processes = not self._processes
+        if self._processes and (self.config.workers != "process"
+                                or set(self._processes) != {"I", "II"}):
+            raise ValueError("processes: give both ('I' and 'II'), with workers 'process'")
         if self.config.clock == "real":
             self._warm_up()
         self.clock: Clock = RealClock() if self.config.clock == "real" else SimClock()
@@ -206,27 +225,31 @@ class Runtime:
             self._own_trace = open(trace, "w", encoding="utf-8")  # noqa: SIM115 - closed in close()
             trace = self._own_trace
         self._trace = TraceWriter(trace, self.spec) if trace is not None else None
-        self._workers: dict[str, ThreadWorker] = {}
+        self._workers: dict[str, ThreadWorker | ProcessWorker] = {}
         if self.clock.realtime:
             for name, inst in self.instances.items():
-                self._workers[name] = ThreadWorker(
-                    name, inst, self._post_threadsafe, self._request_observation,
-                    self.clock.wait_until, self._chunk_done_threadsafe, now=self.clock.now,
-                    on_call=lambda job, kind, a, b: self._call(job, kind, a, b))
+                args = (self._post_threadsafe, self._request_observation, self.clock.wait_until,
+                        self._chunk_done_threadsafe)
+                on_call = self._call
+                self._workers[name] = ProcessWorker(
+                    name, self._processes[name], *args, now=self.clock.now, on_call=on_call,
+                    own=self._own_processes) if self._processes else ThreadWorker(
+                    name, inst, *args, now=self.clock.now, on_call=on_call)
 
     def _warm_up(self) -> None:
         """Real time: the first render (GL context) and the first model call (lazy
         initialisation) take a few hundred ms; pay that before the clock starts."""
-        from vita_e.policy.protocols import ControllerInput
-
         # the camera thread makes its own GL context on its first render
         obs = self._observe_by_camera(30.0) if self._camera is not None else self._render()
-        image = obs.images["front"]
-        for inst in self.instances.values():
-            for _ in inst.controller.stream(ControllerInput(image, "", None)):
-                break
-            cond = inst.controller.condition(image, "pick up the can")
-            inst.expert.act(cond, obs.state)
+        if self.config.workers == "process" and not self._processes:  # both at once
+            try:
+                self._processes = start_processes(self.instances, warm_obs=obs)
+            except BaseException:
+                if self._camera is not None:
+                    self._camera.close()
+                raise
+        for inst in self.instances.values() if not self._processes else ():
+            warm_up(inst, obs)
         freeze_heap()  # no full garbage collection stalls the loop; close() thaws it
         if self.config.switch_interval_s is not None:  # close() restores it
             set_switch_interval(self.config.switch_interval_s)

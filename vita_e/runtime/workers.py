@@ -121,6 +121,16 @@ def run_chunk(instance: ModelInstance, job: Job, obs: Observation) -> ChunkResul
     return ChunkResult(actions, None, obs.tick, check_s, time.perf_counter() - t1, said_end)
 
 
+def warm_up(instance: ModelInstance, obs: Observation) -> None:
+    """The first call of each part pays its lazy initialisation (a few hundred ms): pay
+    it before the real-time clock starts."""
+    image = obs.images["front"]
+    for _ in instance.controller.stream(ControllerInput(image, "", None)):
+        break
+    cond = instance.controller.condition(image, "pick up the can")
+    instance.expert.act(cond, obs.state)
+
+
 Post = Callable[[ev.Event, Any], None]
 Observe = Callable[[], Observation]
 
@@ -185,4 +195,4 @@ class ThreadWorker:
 
 
 __all__ = ["ModelInstance", "Job", "Piece", "ChunkResult", "run_turn", "run_chunk",
-           "ThreadWorker"]
+           "warm_up", "ThreadWorker"]

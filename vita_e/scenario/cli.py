@@ -10,10 +10,20 @@ from pathlib import Path
 from vita_e.errors import InputError, positive
 
 
-def _config(args: argparse.Namespace):  # -> RuntimeConfig
+def runtime_config(args: argparse.Namespace):  # -> RuntimeConfig
     from vita_e.runtime import RuntimeConfig
 
-    return RuntimeConfig(clock=args.clock, mode=args.mode)
+    if args.workers == "process" and args.clock != "real":
+        raise InputError("--workers process: needs --clock real (the simulated clock runs the "
+                         "models inline)")
+    return RuntimeConfig(clock=args.clock, mode=getattr(args, "mode", "dual"),
+                         workers=args.workers)
+
+
+def add_workers_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--workers", choices=("thread", "process"), default="thread",
+                   help="--clock real: each model instance on a thread of this process, or "
+                        "in a process of its own (docs/runtime.md)")
 
 
 def cmd_scenario_run(args: argparse.Namespace) -> int:
@@ -35,7 +45,7 @@ def cmd_scenario_run(args: argparse.Namespace) -> int:
         if not espeak_available():
             raise InputError("--audio: espeak-ng is not installed (Debian: apt-get install espeak-ng)")
     out = Path(args.out)
-    session = ScenarioSession(load_models(args.controller, args.expert), config=_config(args))
+    session = ScenarioSession(load_models(args.controller, args.expert), config=runtime_config(args))
     results = []
     try:
         for scn in scenarios:
@@ -70,6 +80,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--trials", type=int, default=1)
     q.add_argument("--seed", type=int, default=0, help="first trial seed")
     q.add_argument("--clock", choices=("sim", "real"), default="sim")
+    add_workers_option(q)
     q.add_argument("--mode", choices=MODES, default="dual",
                    help="dual (ours) or a baseline: sequential, chunk_halt")
     q.add_argument("--out", default="runs/scenarios")

@@ -58,16 +58,17 @@ def narrator(stream=None):  # -> callable(rt, seen) -> seen
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from vita_e.runtime import RuntimeConfig
+    from vita_e.scenario.cli import runtime_config
     from vita_e.scenario.runner import ScenarioSession
     from vita_e.scenario.schema import load_scenario
 
+    config = runtime_config(args)
     scn = load_scenario(args.scenario)
     out = Path(args.out)
     print(f"VITA-E demo: {scn.description.strip()}")
     print("loading two model instances (controller + action expert each) and the MuJoCo scene ...",
           flush=True)
-    session = ScenarioSession(config=RuntimeConfig(clock=args.clock))
+    session = ScenarioSession(config=config)
     try:
         r = session.run(scn, args.seed, out, video=not args.no_video, audio=args.audio,
                         narrate=narrator())
@@ -87,9 +88,12 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def register_demo(sub: argparse._SubParsersAction) -> None:
+    from vita_e.scenario.cli import add_workers_option
+
     p = sub.add_parser("demo", help="one narrated session: question, action, switch, stop, [END]")
     p.add_argument("--out", default="runs/demo", help="where the video, picture and trace go")
     p.add_argument("--clock", choices=("sim", "real"), default="sim")
+    add_workers_option(p)
     # the shipped session: scene seed 0 + 1 with the experts' noise seeded 1 (another seed
     # is another table layout; the learned expert does not finish every one of them: with
     # the shipped models seeds 1 and 3 complete every step, 2 and 5 miss the final pick-up

@@ -136,8 +136,12 @@ class ScenarioSession:
         self.config = config or RuntimeConfig()
         self.spec = spec
         self._robot = None
+        self._processes: dict[str, Any] = {}  # workers "process": started once, per session
 
     def close(self) -> None:
+        for proc in self._processes.values():
+            proc.stop()
+        self._processes = {}
         if self._robot is not None:
             self._robot.close()
             self._robot = None
@@ -150,6 +154,22 @@ class ScenarioSession:
         else:
             self._robot.reset(scene)
         return self._robot
+
+    def _processes_for(self, robot: Any, seed: int) -> dict[str, Any] | None:
+        """Workers "process": the session's two children (started on first use, again
+        if one has died), their experts seeded for this trial as the in-process ones."""
+        if self.config.clock != "real" or self.config.workers != "process":
+            return None
+        from vita_e.runtime import start_processes
+
+        if not self._processes or not all(p.alive for p in self._processes.values()):
+            for proc in self._processes.values():
+                proc.stop()
+            self._processes = start_processes(dict(zip(("I", "II"), self.models, strict=True)),
+                                              warm_obs=robot.observe(render=True))
+        for offset, proc in zip((0, 1_000_003), self._processes.values(), strict=True):
+            proc.seed(seed + offset)
+        return self._processes
 
     def run(self, scenario: Scenario, seed: int, out_dir: str | Path | None = None, *,
             video: bool = False, audio: bool = False, picture: bool = True,
@@ -169,7 +189,8 @@ class ScenarioSession:
             from dataclasses import replace
 
             cfg = replace(cfg, frame_every=2)
-        rt = Runtime(self.models, robot, config=cfg, spec=self.spec, trace=trace_path)
+        rt = Runtime(self.models, robot, config=cfg, spec=self.spec, trace=trace_path,
+                     processes=self._processes_for(robot, seed))
         timeline = Timeline(scenario.timeline)
         idle_since: float | None = None
         seen = 0
