@@ -323,6 +323,8 @@ VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline
     "camera thread, 1 ms GIL switch, a new frame per call": {"frame_reuse_ticks": 0},
     "camera thread, 1 ms GIL switch, frames up to a tick old (shipped)": {},
     "the same, each model in a process of its own": {"workers": "process"},
+    "the shipped one with a fixed one-tick wait before a chunk observes (before)":
+        {"chunk_pace_ticks": 1},
 }
 
 

@@ -289,3 +289,24 @@ def test_the_newest_frame_is_handed_over_only_while_it_is_a_tick_old() -> None:
             assert got[-1].tick == (frame_tick if reused else 2)
     robot.close()
 
+
+
+def test_slow_chunk_calls_observe_earlier_instead_of_missing_the_chunk_deadline(robot) -> None:
+    """A chunk call of ~100 ms: with the fixed one-tick wait before it observes, it
+    arrives after the spec's chunk deadline; the real clock's default wait shrinks to fit."""
+    outcome = {}
+    for pace in (1, None):
+        models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.001),
+                                     DriftExpert(delay_s=0.1)) for _ in range(2))
+        with Runtime(models, robot, config=RuntimeConfig(clock="real",
+                                                         chunk_pace_ticks=pace)) as rt:
+            rt.say("pick up the can")
+            rt.run_for(2.0)
+            waits = [rt.chunk_wait(m) for m in ("I", "II")]
+        late = [f for f in rt.record.faults if f["reason"] == "chunk deadline"]
+        executed = [c for c in rt.record.commands if isinstance(c.item, ev.ExecuteChunk)]
+        outcome[pace] = (late, executed, waits)
+    assert outcome[1][0], "the fixed wait was expected to miss the deadline"
+    late, executed, waits = outcome[None]
+    assert not late and len(executed) >= 8
+    assert min(waits) < 0.5 * rt.period  # it observes well before the fixed tick

@@ -24,7 +24,6 @@ import itertools
 import multiprocessing as mp
 import multiprocessing.connection as mpc
 import pickle
-import queue
 import sys
 import threading
 import time
@@ -39,6 +38,7 @@ from vita_e.runtime.workers import (
     ModelInstance,
     Observe,
     Post,
+    WorkerLoop,
     run_chunk,
     run_turn,
     warm_up,
@@ -72,12 +72,12 @@ class _LinkedCancel(threading.Event):
 
     def __init__(self, process: ModelProcess, token: int) -> None:
         super().__init__()
-        self._process, self._token = process, token
+        self._process, self.token = process, token
 
     def set(self) -> None:
-        super().set()  # first: the proxy checks the event after it makes the job current
-        if self._process.current == self._token:
-            self._process.cancelled.value = self._token
+        super().set()  # first: the relay checks the event after it makes the job current
+        if self._process.current == self.token:
+            self._process.cancelled.value = self.token
 
 
 def _child(conn: mpc.Connection, pickled: bytes, cancelled: Any,
@@ -205,9 +205,9 @@ class ModelProcess:
         return f"worker process of model {self.name} died (exit code {code})"
 
 
-class ProcessWorker:
+class ProcessWorker(WorkerLoop):
     """The same interface as :class:`~vita_e.runtime.workers.ThreadWorker`; the model
-    computes in ``process`` (a :class:`ModelProcess`), a proxy thread here relays.
+    computes in ``process`` (a :class:`ModelProcess`), this worker's thread relays.
     ``own``: the worker stops the child when it closes (else the caller does)."""
 
     def __init__(self, name: str, process: ModelProcess, post: Post, observe: Observe,
@@ -215,33 +215,21 @@ class ProcessWorker:
                  now: Callable[[], float] = time.perf_counter,
                  on_call: Callable[[Job, str, float, float], None] | None = None,
                  own: bool = True) -> None:
-        self.name = name
         self.process = process
-        self._post = post
-        self._observe = observe
-        self._wait_until = wait_until
-        self._on_chunk = on_chunk
-        self._now = now
-        self._on_call = on_call
         self._own = own
         self._dead: str | None = None if process.alive else process.exit_reason()
-        self._jobs: queue.Queue[tuple[int, Job] | None] = queue.Queue()
-        self._thread = threading.Thread(target=self._run, name=f"proxy-{name}", daemon=True)
-        self._thread.start()
+        super().__init__(name, post, observe, wait_until, on_chunk, now, on_call,
+                         thread_name=f"proxy-{name}")
 
     def submit(self, job: Job) -> None:
-        token = next(self.process.tokens)
-        linked = _LinkedCancel(self.process, token)
+        linked = _LinkedCancel(self.process, next(self.process.tokens))
         if job.cancelled.is_set():
             linked.set()
         job.cancelled = linked
-        self._jobs.put((token, job))
-
-    def close(self) -> None:
-        self._jobs.put(None)
+        super().submit(job)
 
     def join(self, timeout: float) -> bool:
-        """Wait for the proxy (it ends after the job in hand, which the close cancelled);
+        """Wait for the relay (it ends after the job in hand, which the close cancelled);
         a child still computing after ``timeout`` is hung: it is killed, so that no
         message of this run is left for the next one. An owned child is stopped."""
         self._thread.join(timeout)
@@ -252,58 +240,38 @@ class ProcessWorker:
             self.process.stop(max(0.1, timeout / 2))
         return not self._thread.is_alive()
 
-    def _run(self) -> None:
-        while True:
-            item = self._jobs.get()
-            if item is None:
-                return
-            token, job = item
-            if job.cancelled.is_set():
-                continue
-            if self._dead is not None:
-                self._post(ev.Fault(self.name, self._dead), job)  # type: ignore[arg-type]
-                continue
-            try:
-                self._wait_until(job.not_before)
-                if job.cancelled.is_set():
-                    continue
-                obs = self._observe()
-                job.started = self._now()
-                self._relay(token, job, obs)
-                job.finished = self._now()
-                if self._on_call is not None:
-                    kind = "turn" if isinstance(job.command, ev.StartInference) else "chunk"
-                    self._on_call(job, kind, job.started, job.finished)
-            except (EOFError, OSError):
-                self._dead = self.process.exit_reason()
-                self._post(ev.Fault(self.name, self._dead), job)  # type: ignore[arg-type]
-            except _ChildError as exc:  # the model raised in the child: its own message
-                self._post(ev.Fault(self.name, str(exc)), job)  # type: ignore[arg-type]
-            except Exception as exc:  # noqa: BLE001 - any failure is a fault, not a crash
-                self._post(ev.Fault(self.name, f"{type(exc).__name__}: {exc}"), job)  # type: ignore[arg-type]
+    def _refusal(self) -> str | None:
+        return self._dead  # a dead child: every later job of the model is a fault at once
 
-    def _relay(self, token: int, job: Job, obs: Observation) -> None:
+    def _fault_reason(self, exc: Exception) -> str:
+        if isinstance(exc, (EOFError, OSError)):  # the pipe broke: the child is gone
+            self._dead = self.process.exit_reason()
+            return self._dead
+        if isinstance(exc, _ChildError):  # the model raised in the child: its own message
+            return str(exc)
+        return super()._fault_reason(exc)
+
+    def _execute(self, job: Job, obs: Observation) -> None:
         """Send one job to the child and post what it returns, until its last message."""
+        assert isinstance(job.cancelled, _LinkedCancel)
+        token = job.cancelled.token
         self.process.current = token  # from now on a cancel of the job reaches the child
         if job.cancelled.is_set():
             self.process.cancelled.value = token
-        cmd = job.command
-        if isinstance(cmd, ev.StartInference):
+        if isinstance(job.command, ev.StartInference):
             job.image = obs.images["front"]
-        self.process.conn.send((token, cmd, job.instruction, job.end_votes_needed,
+        self.process.conn.send((token, job.command, job.instruction, job.end_votes_needed,
                                 job.reference, _front_only(obs)))
         while True:
             kind, of, payload = self.process.conn.recv()
             if of != token:  # cannot happen (one job at a time, runs end drained): skip it
                 continue
             if kind == "piece":
-                assert isinstance(cmd, ev.StartInference)
                 if not job.cancelled.is_set():
-                    self._post(ev.ModelOutput(self.name, cmd.turn, payload), job)  # type: ignore[arg-type]
+                    self._post_turn_output(job, payload)
             elif kind == "done":
-                assert isinstance(cmd, ev.StartInference)
                 if not job.cancelled.is_set():
-                    self._post(ev.ModelOutput(self.name, cmd.turn, "", final=True), job)  # type: ignore[arg-type]
+                    self._post_turn_output(job, "", final=True)
                 return
             elif kind == "chunk":
                 self._on_chunk(job, payload)

@@ -17,6 +17,7 @@ is reported as a robot fault to the core.
 
 from __future__ import annotations
 
+import collections
 import contextlib
 import heapq
 import itertools
@@ -73,7 +74,9 @@ class RuntimeConfig:
     latency: LatencyModel = LatencyModel()
     # ticks a chunk request waits before it observes, so that a chunk runs for about
     # pace + 2 ticks; the call must still arrive within the spec's chunk deadline
-    # (default: deadline - 3, which leaves one full tick for the call)
+    # (default: deadline - 3, which leaves one full tick for the call; under the real
+    # clock the default waits less when the model's recent chunk calls were slow, see
+    # Runtime.chunk_wait; a number given here is kept as it is)
     chunk_pace_ticks: int | None = None
     frame_every: int = 0  # keep a camera frame every N ticks for the video (0: none)
     late_outputs: bool = False  # fault injection: cancelled calls still deliver (dropped by epoch)
@@ -206,6 +209,10 @@ class Runtime:
         self._held: list[ev.Utterance] = []  # sequential baseline: input waits for idle
         self._jobs: dict[tuple[str, str, int], Job] = {}
         self._busy = {"I": 0.0, "II": 0.0}
+        # real clock: per model, the recent chunk calls' spans from the time they could
+        # observe to their result (appended by the worker threads; see chunk_wait)
+        self._chunk_spans: dict[str, collections.deque[float]] = {
+            m: collections.deque(maxlen=self.CHUNK_SPANS) for m in ("I", "II")}
         self._chunks: dict[tuple[str, int, int], ChunkResult] = {}
         self._loops: dict[tuple[str, int], str] = {}
         # scene memory: per action loop, the image its task was accepted on (see
@@ -398,7 +405,7 @@ class Runtime:
         elif isinstance(c, ev.RequestChunk):
             instruction = self._loops.get((c.model, c.epoch))
             votes = self._end_votes.get((c.model, c.epoch), 0)
-            self._submit(Job(c.model, c, instruction, not_before=now + self.pace * self.period,
+            self._submit(Job(c.model, c, instruction, not_before=now + self.chunk_wait(c.model),
                              end_votes_needed=self.config.end_confirmations - votes,
                              reference=self._references.get(c.epoch)))
         elif isinstance(c, ev.CancelActionLoop):
@@ -533,7 +540,31 @@ class Runtime:
         self._busy[job.model] = end
         job.finished = end
 
+    CHUNK_SPANS = 8  # chunk calls remembered per model for chunk_wait
+    CHUNK_MARGIN_TICKS = 0.5  # what chunk_wait keeps free before the deadline's tick
+
+    def chunk_wait(self, model: str) -> float:
+        """Seconds a chunk request of ``model`` waits before it observes.
+
+        The simulated clock, or a pace given in the config: ``pace`` ticks. The real clock
+        by default: as long as that, but no longer than lets the slowest of the model's
+        last calls (observation and compute) finish half a tick before the tick at which
+        the core declares the chunk late - on a slower or busier machine the chunk
+        observes earlier instead of missing its deadline. Before its first call has been
+        timed, a model does not wait."""
+        fixed = self.pace * self.period
+        if not self.clock.realtime or self.config.chunk_pace_ticks is not None:
+            return fixed
+        spans = self._chunk_spans[model]
+        if not spans:
+            return 0.0
+        budget = (self.spec.timing.chunk_deadline_ticks - 1 - self.CHUNK_MARGIN_TICKS) \
+            * self.period
+        return min(fixed, max(0.0, budget - max(spans)))
+
     def _call(self, job: Job, kind: str, start: float, end: float, **extra: Any) -> None:
+        if kind == "chunk" and self.clock.realtime:
+            self._chunk_spans[job.model].append(end - max(job.not_before, 0.0))
         self.record.calls.append({"model": job.model, "kind": kind, "start": round(start, 4),
                                   "end": round(end, 4), **extra})
 

@@ -135,15 +135,18 @@ Post = Callable[[ev.Event, Any], None]
 Observe = Callable[[], Observation]
 
 
-class ThreadWorker:
-    """Runs one instance's jobs on its own thread (the real-time runtime)."""
+class WorkerLoop:
+    """One model's jobs, in order, on a thread of its own: wait for the job's time,
+    observe, execute (:meth:`_execute`), time the call; any exception is a ``Fault`` of
+    the model, never a crash. :class:`ThreadWorker` executes here,
+    :class:`~vita_e.runtime.process_worker.ProcessWorker` in a child process."""
 
-    def __init__(self, name: str, instance: ModelInstance, post: Post, observe: Observe,
+    def __init__(self, name: str, post: Post, observe: Observe,
                  wait_until: Callable[[float], float], on_chunk: Callable[[Job, ChunkResult], None],
                  now: Callable[[], float] = time.perf_counter,
-                 on_call: Callable[[Job, str, float, float], None] | None = None) -> None:
+                 on_call: Callable[[Job, str, float, float], None] | None = None,
+                 thread_name: str | None = None) -> None:
         self.name = name
-        self.instance = instance
         self._post = post
         self._observe = observe
         self._wait_until = wait_until
@@ -151,7 +154,8 @@ class ThreadWorker:
         self._now = now
         self._on_call = on_call
         self._jobs: queue.Queue[Job | None] = queue.Queue()
-        self._thread = threading.Thread(target=self._run, name=f"model-{name}", daemon=True)
+        self._thread = threading.Thread(target=self._run, name=thread_name or f"model-{name}",
+                                        daemon=True)
         self._thread.start()
 
     def submit(self, job: Job) -> None:
@@ -164,6 +168,22 @@ class ThreadWorker:
         self._thread.join(timeout)
         return not self._thread.is_alive()
 
+    def _execute(self, job: Job, obs: Observation) -> None:
+        """Run the call; post its pieces (turn) or hand over its result (chunk)."""
+        raise NotImplementedError
+
+    def _refusal(self) -> str | None:
+        """A reason to fault every job at once without running it (none here)."""
+        return None
+
+    def _fault_reason(self, exc: Exception) -> str:
+        return f"{type(exc).__name__}: {exc}"
+
+    def _post_turn_output(self, job: Job, text: str, final: bool = False) -> None:
+        cmd = job.command
+        assert isinstance(cmd, ev.StartInference)
+        self._post(ev.ModelOutput(self.name, cmd.turn, text, final=final), job)  # type: ignore[arg-type]
+
     def _run(self) -> None:
         while True:
             job = self._jobs.get()
@@ -171,28 +191,44 @@ class ThreadWorker:
                 return
             if job.cancelled.is_set():
                 continue
+            refusal = self._refusal()
+            if refusal is not None:
+                self._post(ev.Fault(self.name, refusal), job)  # type: ignore[arg-type]
+                continue
             try:
                 self._wait_until(job.not_before)
                 if job.cancelled.is_set():
                     continue
                 obs = self._observe()
                 job.started = self._now()
-                cmd = job.command
-                if isinstance(cmd, ev.StartInference):
-                    for piece in run_turn(self.instance, job, obs):
-                        self._post(ev.ModelOutput(self.name, cmd.turn, piece.text), job)  # type: ignore[arg-type]
-                    if not job.cancelled.is_set():
-                        self._post(ev.ModelOutput(self.name, cmd.turn, "", final=True), job)  # type: ignore[arg-type]
-                else:
-                    result = run_chunk(self.instance, job, obs)
-                    self._on_chunk(job, result)
+                self._execute(job, obs)
                 job.finished = self._now()
                 if self._on_call is not None:
-                    kind = "turn" if isinstance(cmd, ev.StartInference) else "chunk"
+                    kind = "turn" if isinstance(job.command, ev.StartInference) else "chunk"
                     self._on_call(job, kind, job.started, job.finished)
             except Exception as exc:  # noqa: BLE001 - any model failure is a fault, not a crash
-                self._post(ev.Fault(self.name, f"{type(exc).__name__}: {exc}"), job)  # type: ignore[arg-type]
+                self._post(ev.Fault(self.name, self._fault_reason(exc)), job)  # type: ignore[arg-type]
+
+
+class ThreadWorker(WorkerLoop):
+    """Runs one instance's jobs on its own thread (the real-time runtime)."""
+
+    def __init__(self, name: str, instance: ModelInstance, post: Post, observe: Observe,
+                 wait_until: Callable[[float], float], on_chunk: Callable[[Job, ChunkResult], None],
+                 now: Callable[[], float] = time.perf_counter,
+                 on_call: Callable[[Job, str, float, float], None] | None = None) -> None:
+        self.instance = instance
+        super().__init__(name, post, observe, wait_until, on_chunk, now, on_call)
+
+    def _execute(self, job: Job, obs: Observation) -> None:
+        if isinstance(job.command, ev.StartInference):
+            for piece in run_turn(self.instance, job, obs):
+                self._post_turn_output(job, piece.text)
+            if not job.cancelled.is_set():
+                self._post_turn_output(job, "", final=True)
+        else:
+            self._on_chunk(job, run_chunk(self.instance, job, obs))
 
 
 __all__ = ["ModelInstance", "Job", "Piece", "ChunkResult", "run_turn", "run_chunk",
-           "warm_up", "ThreadWorker"]
+           "warm_up", "WorkerLoop", "ThreadWorker"]
