@@ -162,3 +162,28 @@ class SeedNotingExpert(DriftExpert):
         with open(self.seed_file, "a", encoding="utf-8") as f:
             f.write(f"{self.generator.initial_seed()}\n")
         return super().act(condition, state, should_stop)
+
+
+def assert_a_cancel_stops_the_turn_within_one_piece(robot: MujocoRobot, config, tmp_path) -> None:
+    """An e-stop while model I streams a turn (30 ms a piece): at most one piece is
+    computed after the cancel lands (the next tick), and the reply does not run to its
+    end. The pieces are timed where they are computed (a thread here, or a child)."""
+    from vita_e.fsm import events as ev
+    from vita_e.runtime import Runtime
+
+    stamp = tmp_path / "pieces.txt"
+    models = (ModelInstance(StampingController(dict(REPLIES), str(stamp), piece_s=0.03),
+                            DriftExpert()),
+              ModelInstance(SlowController(dict(REPLIES)), DriftExpert()))
+    with Runtime(models, robot, config=config) as rt:
+        rt.say("pick up the can")  # [ACT] is decided only once [INST] is complete
+        rt.run_for(0.1)
+        t_cancel = time.perf_counter()
+        rt.press_estop()
+        rt.run_for(0.5)
+    assert any(isinstance(c.item, ev.CancelInference) for c in rt.record.commands)
+    rows = [line.split(" ", 2) for line in stamp.read_text().splitlines()]
+    stamps = [float(t) for _, t, text in rows if text == "pick up the can"]
+    after = [t for t in stamps if t > t_cancel + rt.period]  # the cancel lands at the next tick
+    assert len(after) <= 1, f"{len(after)} pieces after the cancel"
+    assert 0 < len(stamps) < 13  # the reply has 13 pieces; it did not run to the end

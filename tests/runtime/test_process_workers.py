@@ -23,6 +23,7 @@ from tests.runtime.conftest import (
     SlowController,
     StampingController,
     UnloadableController,
+    assert_a_cancel_stops_the_turn_within_one_piece,
 )
 from vita_e.fsm import events as ev
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig, start_processes
@@ -72,21 +73,7 @@ def test_both_models_infer_at_once_in_their_own_processes(robot, tmp_path) -> No
 
 
 def test_a_cancel_stops_the_child_within_one_piece(robot, tmp_path) -> None:
-    stamp = tmp_path / "pieces.txt"
-    models = (ModelInstance(StampingController(dict(REPLIES), str(stamp), piece_s=0.03),
-                            DriftExpert()),
-              ModelInstance(SlowController(dict(REPLIES)), DriftExpert()))
-    with Runtime(models, robot, config=PROC) as rt:
-        rt.say("pick up the can")  # [ACT] is decided only once [INST] is complete
-        rt.run_for(0.1)
-        t_cancel = time.perf_counter()
-        rt.press_estop()
-        rt.run_for(0.5)
-    assert any(isinstance(c.item, ev.CancelInference) for c in rt.record.commands)
-    stamps = [t for _, t, text in _stamps(stamp) if text == "pick up the can"]
-    after = [t for t in stamps if t > t_cancel + rt.period]  # the cancel lands at the next tick
-    assert len(after) <= 1, f"{len(after)} pieces after the cancel"
-    assert 0 < len(stamps) < 13  # the reply has 13 pieces; it did not run to the end
+    assert_a_cancel_stops_the_turn_within_one_piece(robot, PROC, tmp_path)
 
 
 def test_children_started_once_serve_one_runtime_after_another_seeded_per_run(

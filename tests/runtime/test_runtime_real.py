@@ -15,6 +15,7 @@ from tests.runtime.conftest import (
     BlockingController,
     DriftExpert,
     SlowController,
+    assert_a_cancel_stops_the_turn_within_one_piece,
 )
 from vita_e.fsm import events as ev
 from vita_e.robot.scene import make_scene
@@ -56,30 +57,8 @@ def test_both_models_infer_at_once_while_the_loop_keeps_its_rate(robot) -> None:
     assert np.median(work) < 0.015 and np.percentile(late, 90) < 0.02
 
 
-def test_a_cancelled_inference_stops_within_one_piece(robot) -> None:
-    slow = SlowController(dict(REPLIES), piece_s=0.03)
-    models = (ModelInstance(slow, DriftExpert()), ModelInstance(SlowController(dict(REPLIES)),
-                                                                  DriftExpert()))
-    stamps: list[float] = []
-    inner = slow.stream
-
-    def stamped(inp):
-        for piece in inner(inp):
-            stamps.append(time.perf_counter())
-            yield piece
-
-    slow.stream = stamped  # type: ignore[method-assign]
-    with Runtime(models, robot, config=REAL) as rt:
-        rt.say("pick up the can")  # [ACT] is decided only once [INST] is complete
-        rt.run_for(0.1)
-        t_cancel = time.perf_counter()
-        rt.press_estop()
-        rt.run_for(0.5)
-    cancel = [c for c in rt.record.commands if isinstance(c.item, ev.CancelInference)]
-    assert cancel
-    after = [s for s in stamps if s > t_cancel + rt.period]  # the cancel lands at the next tick
-    assert len(after) <= 1, f"{len(after)} pieces after the cancel"
-    assert 0 < len(stamps) < 13  # the reply has 13 pieces; it did not run to the end
+def test_a_cancelled_inference_stops_within_one_piece(robot, tmp_path) -> None:
+    assert_a_cancel_stops_the_turn_within_one_piece(robot, REAL, tmp_path)
 
 
 def test_a_hung_model_is_declared_faulty_by_the_deadline_and_nothing_waits_for_it(robot) -> None:

@@ -166,9 +166,7 @@ class ModelProcess:
             self.kill()
             raise RuntimeError(f"model {self.name}: worker process not ready within "
                                f"{self._timeout:.0f} s")
-        try:
-            if self.conn not in ready and not self.conn.poll(0.5):
-                raise EOFError
+        try:  # the child's end is closed here: a child gone without a word is EOFError
             kind, detail = self.conn.recv()
         except (EOFError, OSError):
             self.process.join(1.0)

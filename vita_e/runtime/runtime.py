@@ -234,14 +234,16 @@ class Runtime:
         self._trace = TraceWriter(trace, self.spec) if trace is not None else None
         self._workers: dict[str, ThreadWorker | ProcessWorker] = {}
         if self.clock.realtime:
+            args = (self._post_threadsafe, self._request_observation, self.clock.wait_until,
+                    self._chunk_done_threadsafe)
             for name, inst in self.instances.items():
-                args = (self._post_threadsafe, self._request_observation, self.clock.wait_until,
-                        self._chunk_done_threadsafe)
-                on_call = self._call
-                self._workers[name] = ProcessWorker(
-                    name, self._processes[name], *args, now=self.clock.now, on_call=on_call,
-                    own=self._own_processes) if self._processes else ThreadWorker(
-                    name, inst, *args, now=self.clock.now, on_call=on_call)
+                if self._processes:
+                    self._workers[name] = ProcessWorker(
+                        name, self._processes[name], *args, now=self.clock.now,
+                        on_call=self._call, own=self._own_processes)
+                else:
+                    self._workers[name] = ThreadWorker(name, inst, *args, now=self.clock.now,
+                                                       on_call=self._call)
 
     def _warm_up(self) -> None:
         """Real time: the first render (GL context) and the first model call (lazy

@@ -18,6 +18,7 @@ the simulated clock runs them inline and delivers results at the declared times
 
 from __future__ import annotations
 
+import abc
 import queue
 import threading
 import time
@@ -135,7 +136,7 @@ Post = Callable[[ev.Event, Any], None]
 Observe = Callable[[], Observation]
 
 
-class WorkerLoop:
+class WorkerLoop(abc.ABC):
     """One model's jobs, in order, on a thread of its own: wait for the job's time,
     observe, execute (:meth:`_execute`), time the call; any exception is a ``Fault`` of
     the model, never a crash. :class:`ThreadWorker` executes here,
@@ -168,9 +169,9 @@ class WorkerLoop:
         self._thread.join(timeout)
         return not self._thread.is_alive()
 
+    @abc.abstractmethod
     def _execute(self, job: Job, obs: Observation) -> None:
         """Run the call; post its pieces (turn) or hand over its result (chunk)."""
-        raise NotImplementedError
 
     def _refusal(self) -> str | None:
         """A reason to fault every job at once without running it (none here)."""

@@ -127,6 +127,11 @@ class Timeline:
             self.fired_tick = rt.tick
 
 
+def _expert_seed(seed: int, k: int) -> int:
+    """The noise seed of model instance ``k`` (0: I, 1: II) in the trial of ``seed``."""
+    return seed + k * 1_000_003
+
+
 class ScenarioSession:
     """Loaded models + one robot, reused across trials."""
 
@@ -167,8 +172,8 @@ class ScenarioSession:
                 proc.stop()
             self._processes = start_processes(dict(zip(("I", "II"), self.models, strict=True)),
                                               warm_obs=robot.observe(render=True))
-        for offset, proc in zip((0, 1_000_003), self._processes.values(), strict=True):
-            proc.seed(seed + offset)
+        for k, proc in enumerate(self._processes.values()):
+            proc.seed(_expert_seed(seed, k))
         return self._processes
 
     def run(self, scenario: Scenario, seed: int, out_dir: str | Path | None = None, *,
@@ -181,7 +186,7 @@ class ScenarioSession:
         for inst in self.models:
             gen = getattr(inst.expert, "generator", None)
             if gen is not None:
-                gen.manual_seed(seed + (0 if inst is self.models[0] else 1_000_003))
+                gen.manual_seed(_expert_seed(seed, 0 if inst is self.models[0] else 1))
         out = Path(out_dir) if out_dir is not None else None
         trace_path = out / "trace.jsonl" if out is not None else None
         cfg = self.config
