@@ -5,6 +5,9 @@
   look at its first token. A new utterance each call (the text encoder runs every time).
   Also ours while acting with a new frame and a new reference image each call (both
   encoded; the worst case of the scene memory).
+* Controller, a switch turn's whole reply (the ``[INST]`` text must be complete within
+  the spec's decision deadline). Ours: the key/value-cached decoder. Baseline: the
+  decoder over the whole prefix at every piece.
 * Action expert, one 16-step chunk (4 Euler steps), from the rendered image and state.
   Ours: the controller's hidden states and their keys/values computed once per chunk.
   Baseline: the same DiT re-encoding the hidden states at every Euler step.
@@ -77,6 +80,32 @@ def main() -> None:
     print(f"  ratio baseline / ours: {bm / om:.2f}x")
     print(f"  {'streamed, acting, new frame + ref':<34} median {am:6.1f} ms  p95 {ap_:6.1f} ms "
           "(both images encoded)")
+
+    # A switch turn's whole reply ([INST] text and the spoken confirmation), a new utterance
+    # and frame each call, the reference the same object (as in the runtime). Baseline:
+    # the same greedy decoding without the key/value cache - the decoder over the whole
+    # prefix at every piece (what TorchController did before; a VLM's generate without cache).
+    reference = image.copy()
+    ours, base, pieces = [], [], 0
+    for i in range(args.calls + 3):
+        inp = ControllerInput(image.copy(), f"actually, put the toy in the basket {i}",
+                              "pick up the can", reference=reference)
+        t0 = time.perf_counter()
+        reply = ctrl.generate(inp)
+        t1 = time.perf_counter()
+        slow = "".join(ctrl.stream_full_prefix(ControllerInput(
+            image.copy(), inp.text + " now", inp.task, reference=reference)))
+        t2 = time.perf_counter()
+        if i >= 3:
+            ours.append(t1 - t0)
+            base.append(t2 - t1)
+            pieces = max(pieces, len(reply.split()))  # the reply: "[ACT] okay, ... [INST] ..."
+    assert "[INST]" in reply and "[INST]" in slow, (reply, slow)
+    (om, op), (bm, bp) = _stats(ours), _stats(base)
+    print(f"controller, a whole switch reply ({pieces} words, new utterance + frame each call)")
+    print(f"  {'key/value cache (ours)':<34} median {om:6.1f} ms  p95 {op:6.1f} ms")
+    print(f"  {'whole prefix at every piece':<34} median {bm:6.1f} ms  p95 {bp:6.1f} ms")
+    print(f"  ratio baseline / ours: {bm / om:.2f}x")
 
     net = expert.net
     ours, base = [], []

@@ -134,6 +134,38 @@ def test_controller_streams_and_can_be_cancelled(controller) -> None:
     stream.close()  # cancelling between pieces is just not asking for more
 
 
+def test_the_cached_decoder_gives_the_full_prefix_logits_at_every_step(controller) -> None:
+    """The key/value cache is an optimisation, not a different model: each step's logits
+    are the last row of the decoder run over the whole prefix (the training path)."""
+    import torch
+
+    from vita_e.policy.cached_decoder import CachedDecoder
+    from vita_e.policy.controller import MAX_OUTPUT
+
+    img = _render(["can", "toy", "basket"])
+    cases = [("please pick up the can", None), ("what do you see?", None),
+             ("put the toy in the basket instead", "pick up the can"),
+             ("stop!", "put the toy in the basket")]
+    net, steps = controller.net, 0
+    for text, task in cases:
+        mem, pad, _ = controller._memory(img, text, task)
+        cached = CachedDecoder(net, mem, pad)
+        tokens = [controller.bos]
+        for _ in range(MAX_OUTPUT):
+            with torch.no_grad():
+                full = net.decode(mem, pad, torch.tensor([tokens]))[0, -1]
+            step = cached.step(tokens[-1])
+            assert torch.allclose(step, full, atol=1e-4), (text, len(tokens))
+            steps += 1
+            if int(full.argmax()) == controller.eos:
+                break
+            tokens.append(int(full.argmax()))
+    assert steps > 20  # the replies were decoded, not cut at once
+    with pytest.raises(ValueError, match="past the"):
+        for _ in range(MAX_OUTPUT + 2):
+            cached.step(controller.bos)
+
+
 def test_shipped_expert_gives_a_chunk(controller, expert) -> None:
     assert isinstance(expert, ActionExpert)
     img = _render(["can"])

@@ -7,8 +7,8 @@ Architecture (a small analogue of the paper's VLM with a frozen LLM and a traine
 * a learned embedding of the running task (or "not acting");
 * (checkpoints with ``reference``) the object slots of the reference image - the image the
   running task began from - so an object the arm hides mid-task is still known to be there;
-* a 2-layer transformer decoder over a closed word vocabulary, decoded greedily and
-  streamed piece by piece.
+* a 2-layer transformer decoder over a closed word vocabulary, decoded greedily
+  (key/value-cached: :mod:`~vita_e.policy.cached_decoder`) and streamed piece by piece.
 
 The memory the decoder attends to (image tokens, slots, text, task) is the
 *hidden state* the action expert conditions on (:meth:`TorchController.condition`).
@@ -26,6 +26,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from vita_e.policy.cached_decoder import CachedDecoder
 from vita_e.policy.checkpoint import load_checkpoint, load_weights
 from vita_e.policy.protocols import ControllerInput
 from vita_e.policy.responses import piece_text
@@ -215,26 +216,37 @@ class TorchController:
 
     # ---- Protocol ------------------------------------------------------------------
     def stream(self, inp: ControllerInput) -> Iterator[str]:
-        """Greedy decoding, one piece per step; stop iterating to cancel."""
+        """Greedy decoding, one piece per step (key/value-cached: one new row of the
+        decoder per piece); stop iterating to cancel."""
+        return self._greedy(inp, cached=True)
+
+    def generate(self, inp: ControllerInput) -> str:
+        return "".join(self.stream(inp))
+
+    def stream_full_prefix(self, inp: ControllerInput) -> Iterator[str]:
+        """The same greedy pieces without the cache: the decoder over the whole prefix at
+        every piece (the training path; the reference the cache is checked against)."""
+        return self._greedy(inp, cached=False)
+
+    def _greedy(self, inp: ControllerInput, *, cached: bool) -> Iterator[str]:
         if self.threads:
             torch.set_num_threads(self.threads)
         mem, pad, _ = self._memory(inp.image, inp.text, inp.task, inp.reference)
-        tokens = torch.tensor([[self.bos]])
-        first = True
+        decoder = CachedDecoder(self.net, mem, pad) if cached else None
+        tokens = [self.bos]
         for _ in range(MAX_OUTPUT):
-            with torch.no_grad():
-                logits = self.net.decode(mem, pad, tokens)[0, -1]
+            if decoder is not None:
+                logits = decoder.step(tokens[-1])
+            else:
+                with torch.no_grad():
+                    logits = self.net.decode(mem, pad, torch.tensor([tokens]))[0, -1]
             logits[self.pad] = -math.inf
             logits[self.bos] = -math.inf
             nxt = int(logits.argmax())
             if nxt == self.eos:
                 return
-            yield piece_text(self.cfg.vocab[nxt], first)
-            first = False
-            tokens = torch.cat([tokens, torch.tensor([[nxt]])], dim=1)
-
-    def generate(self, inp: ControllerInput) -> str:
-        return "".join(self.stream(inp))
+            yield piece_text(self.cfg.vocab[nxt], len(tokens) == 1)
+            tokens.append(nxt)
 
     def condition(self, image: np.ndarray, instruction: str) -> Condition:
         mem, pad, v = self._memory(image, instruction, instruction)

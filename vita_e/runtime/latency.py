@@ -4,7 +4,9 @@ Under :class:`~vita_e.runtime.clock.SimClock` a call's result is delivered at it
 start time plus its latency. ``declared`` latencies make a run deterministic;
 ``measured`` ones use the wall time the call really took (reproducible timing is
 then lost, the decisions are not). The defaults are the medians measured by
-``benchmarks/policy_latency.py`` on the 2-core CPU (docs/models.md).
+``benchmarks/policy_latency.py`` on the 2-core CPU (docs/models.md); the time per
+further piece by ``benchmarks/cached_decoder.py`` (the key/value-cached decoder: 1.4 ms;
+it was 3 ms when every piece ran the decoder over the whole prefix).
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ class LatencyModel:
     mode: LatencyMode = "declared"
     observe_s: float = 0.005  # render the camera + read the state
     first_piece_s: float = 0.024  # controller: encode + first control token
-    piece_s: float = 0.003  # controller: each further piece
+    piece_s: float = 0.0014  # controller: each further piece (benchmarks/cached_decoder.py)
     condition_s: float = 0.006  # controller hidden states for the action expert
     chunk_s: float = 0.017  # action expert: one 16-action chunk (4 Euler steps)
 
