@@ -179,6 +179,16 @@ class MujocoRobot:
         kp = m.actuator_gainprm[self._act, 0]
         kv = -m.actuator_biasprm[self._act, 2]
         self._ff = kv / kp
+        # holding brakes (category 0 and 1 stops): dry friction at each joint's torque
+        # limit, solved as a constraint. The servo alone cannot hold every pose: once its
+        # damping saturates at the torque limit it acts explicitly, and where two joints
+        # are nearly coaxial (shoulder near 0) their anti-phase motion has so little
+        # inertia that it chatters at +-0.8 rad/s for good instead of coming to rest.
+        self._free_friction = m.dof_frictionloss[self._vadr].copy()
+        self._brake_torque = m.actuator_forcerange[self._act, 1].copy()
+        # a stiff brake: the joints' friction constraint reaches its force within two
+        # physics steps (the shipped arm has no joint friction of its own to soften)
+        m.dof_solref[self._vadr, 0] = 2 * m.opt.timestep
         self._finger_q = np.array([m.joint(ROBOT_PREFIX + n).qposadr[0] for n in FINGER_JOINTS])
         self._finger_act = np.array([m.actuator(ROBOT_PREFIX + n).id for n in FINGER_ACTUATORS])
         self.grasp_site = m.site(ROBOT_PREFIX + GRASP_SITE).id
@@ -207,6 +217,7 @@ class MujocoRobot:
         self._last_target: np.ndarray | None = None
         self._gripper = 0.0
         self._write_ctrl(self._cmd.q, self._cmd.v)
+        self._set_brakes(False)
         mujoco.mj_forward(m, d)
         self._save_good_state()
         self._tick = 0
@@ -426,6 +437,7 @@ class MujocoRobot:
                                      v=np.zeros(self._emb.dof))
             self._target = self._cmd.q.copy()
             self._write_ctrl(self._cmd.q, self._cmd.v)
+            self._set_brakes(True)
             self._mode = RobotMode.STOPPED
             self._event("stop_velocity_zero", "category 0")
             return
@@ -441,7 +453,13 @@ class MujocoRobot:
 
     def _stopped_hook(self) -> None:
         if self._stop_category is StopCategory.CONTROLLED_POWER_OFF:
-            self.powered = False  # brakes hold; modelled as a position hold
+            self.powered = False  # the servo holds the position and the brakes engage
+            self._set_brakes(True)
+
+    def _set_brakes(self, engaged: bool) -> None:
+        self.model.dof_frictionloss[self._vadr] = (self._brake_torque if engaged
+                                                   else self._free_friction)
+        self.brakes_engaged = engaged
 
     def resume(self) -> bool:
         if self._mode is not RobotMode.STOPPED:
@@ -449,6 +467,7 @@ class MujocoRobot:
         self._mode = RobotMode.READY
         self._stop_category = None
         self.powered = True
+        self._set_brakes(False)
         self._target = self._cmd.q.copy()
         self._event("resumed")
         return True
