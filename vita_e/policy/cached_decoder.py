@@ -45,6 +45,7 @@ class CachedDecoder:
     prefix fed so far.
     """
 
+    @torch.no_grad()
     def __init__(self, net: ControllerNet, mem: torch.Tensor, pad: torch.Tensor) -> None:
         self.net = net
         self.layers: list[nn.TransformerDecoderLayer] = list(net.decoder.layers)  # type: ignore[arg-type]
