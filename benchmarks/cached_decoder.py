@@ -31,7 +31,7 @@ def main() -> int:
     files = args.files or sorted(Path("spec/utterances").glob("*.yaml"))
 
     from vita_e.policy.controller import TorchController
-    from vita_e.policy.evaluate import load_items, render_item
+    from vita_e.policy.evaluate import item_seed, load_items, render_item
     from vita_e.policy.protocols import ControllerInput
     from vita_e.robot.scene import make_scene
     from vita_e.robot.sim import MujocoRobot
@@ -44,8 +44,7 @@ def main() -> int:
     try:
         for path in files:
             for i, item in enumerate(load_items(path)):
-                image, reference = render_item(robot, item, item.seed if item.seed is not None
-                                               else i)
+                image, reference = render_item(robot, item, item_seed(item, i))
                 inp = ControllerInput(image=image, text=item.text, task=item.acting,
                                       reference=reference)
                 ctrl.generate(inp)  # encode the image and the text once, outside the timing

@@ -269,7 +269,6 @@ def test_the_newest_frame_is_handed_over_only_while_it_is_a_tick_old() -> None:
     robot.close()
 
 
-
 def test_slow_chunk_calls_observe_earlier_instead_of_missing_the_chunk_deadline(robot) -> None:
     """A chunk call of ~100 ms: with the fixed one-tick wait before it observes, it
     arrives after the spec's chunk deadline; the real clock's default wait shrinks to fit."""

@@ -120,6 +120,15 @@ def test_bad_scenario_files_get_one_line_naming_file_and_field(tmp_path, capsys,
     assert err.count("\n") == 0 and str(f) in err and "Traceback" not in err
 
 
+@pytest.mark.parametrize("command", [["scenario", "run", str(SCENARIOS[0])],
+                                     ["demo"]])
+def test_process_workers_on_the_simulated_clock_are_a_usage_error(capsys, command) -> None:
+    assert main([*command, "--workers", "process"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "Traceback" not in err
+    assert "--workers process --clock sim: workers 'process' needs clock 'real'" in err
+
+
 def test_demo_runs_the_whole_session_and_writes_video_and_picture(tmp_path, capsys) -> None:
     code = main(["demo", "--out", str(tmp_path)])
     out = capsys.readouterr().out

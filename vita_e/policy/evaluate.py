@@ -118,6 +118,11 @@ def score(item: EvalItem, output: str) -> bool:
 
 
 # ---- rendering the item's scene ----------------------------------------------------
+def item_seed(item: EvalItem, index: int, seed: int = 0) -> int:
+    """The scene seed item ``index`` of a file is rendered with: its own, else from ``seed``."""
+    return item.seed if item.seed is not None else seed * 100_003 + index
+
+
 def render_item(robot, item: EvalItem, seed: int) -> tuple[np.ndarray, np.ndarray | None]:
     """The front image for ``item``: its objects; for ``acting`` items the arm in the task,
     with the reference image the runtime would give (the scene as the task began)."""
@@ -199,8 +204,7 @@ def evaluate_controller(path: str | Path, *, checkpoint: str | Path | None = Non
     errors = []
     try:
         for i, item in enumerate(items):
-            s = item.seed if item.seed is not None else seed * 100_003 + i
-            image, reference = render_item(robot, item, s)
+            image, reference = render_item(robot, item, item_seed(item, i, seed))
             out = controller.generate(ControllerInput(image=image, text=item.text,
                                                       task=item.acting, reference=reference))
             ok = score(item, out)

@@ -41,6 +41,7 @@ from vita_e.runtime.workers import (
     WorkerLoop,
     run_chunk,
     run_turn,
+    seed_expert,
     warm_up,
 )
 
@@ -106,9 +107,7 @@ def _child(conn: mpc.Connection, pickled: bytes, cancelled: Any,
         if msg is None:
             return
         if msg[0] == "seed":  # a new run: the expert's noise from its seed, as in-process
-            gen = getattr(instance.expert, "generator", None)
-            if gen is not None:
-                gen.manual_seed(msg[1])
+            seed_expert(instance, msg[1])
             continue
         token, command, instruction, votes, reference, obs = msg
         job = Job("child", command, instruction, end_votes_needed=votes, reference=reference,

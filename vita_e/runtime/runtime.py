@@ -257,8 +257,9 @@ class Runtime:
                 if self._camera is not None:
                     self._camera.close()
                 raise
-        for inst in self.instances.values() if not self._processes else ():
-            warm_up(inst, obs)
+        if not self._processes:  # children warm up their own copies
+            for inst in self.instances.values():
+                warm_up(inst, obs)
         freeze_heap()  # no full garbage collection stalls the loop; close() thaws it
         if self.config.switch_interval_s is not None:  # close() restores it
             set_switch_interval(self.config.switch_interval_s)

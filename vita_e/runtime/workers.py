@@ -122,6 +122,13 @@ def run_chunk(instance: ModelInstance, job: Job, obs: Observation) -> ChunkResul
     return ChunkResult(actions, None, obs.tick, check_s, time.perf_counter() - t1, said_end)
 
 
+def seed_expert(instance: ModelInstance, seed: int) -> None:
+    """Seed the expert's noise (``expert.generator``, if it has one) for a new run."""
+    gen = getattr(instance.expert, "generator", None)
+    if gen is not None:
+        gen.manual_seed(seed)
+
+
 def warm_up(instance: ModelInstance, obs: Observation) -> None:
     """The first call of each part pays its lazy initialisation (a few hundred ms): pay
     it before the real-time clock starts."""
@@ -232,4 +239,4 @@ class ThreadWorker(WorkerLoop):
 
 
 __all__ = ["ModelInstance", "Job", "Piece", "ChunkResult", "run_turn", "run_chunk",
-           "warm_up", "WorkerLoop", "ThreadWorker"]
+           "seed_expert", "warm_up", "WorkerLoop", "ThreadWorker"]

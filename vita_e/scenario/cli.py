@@ -13,11 +13,11 @@ from vita_e.errors import InputError, positive
 def runtime_config(args: argparse.Namespace):  # -> RuntimeConfig
     from vita_e.runtime import RuntimeConfig
 
-    if args.workers == "process" and args.clock != "real":
-        raise InputError("--workers process: needs --clock real (the simulated clock runs the "
-                         "models inline)")
-    return RuntimeConfig(clock=args.clock, mode=getattr(args, "mode", "dual"),
-                         workers=args.workers)
+    try:  # the flags' combinations are checked once, by the config itself
+        return RuntimeConfig(clock=args.clock, mode=getattr(args, "mode", "dual"),
+                             workers=args.workers)
+    except ValueError as exc:
+        raise InputError(f"--workers {args.workers} --clock {args.clock}: {exc}") from None
 
 
 def add_workers_option(p: argparse.ArgumentParser) -> None:
@@ -32,6 +32,7 @@ def cmd_scenario_run(args: argparse.Namespace) -> int:
     from vita_e.scenario.table import render_table, summarise
 
     trials = positive(args.trials, "--trials", 1000)
+    config = runtime_config(args)
     files: list[Path] = []
     for f in args.files:
         p = Path(f)
@@ -45,7 +46,7 @@ def cmd_scenario_run(args: argparse.Namespace) -> int:
         if not espeak_available():
             raise InputError("--audio: espeak-ng is not installed (Debian: apt-get install espeak-ng)")
     out = Path(args.out)
-    session = ScenarioSession(load_models(args.controller, args.expert), config=runtime_config(args))
+    session = ScenarioSession(load_models(args.controller, args.expert), config=config)
     results = []
     try:
         for scn in scenarios:

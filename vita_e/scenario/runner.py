@@ -16,6 +16,7 @@ from typing import Any
 from vita_e.fsm import events as ev
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
 from vita_e.runtime.record import RunRecord
+from vita_e.runtime.workers import seed_expert
 from vita_e.scenario.judge import Verdict, judge
 from vita_e.scenario.schema import Scenario, Step
 
@@ -184,9 +185,7 @@ class ScenarioSession:
         scene = make_scene(scenario.scene.objects, scenario.scene.seed + seed)
         robot = self._robot_for(scene)
         for inst in self.models:
-            gen = getattr(inst.expert, "generator", None)
-            if gen is not None:
-                gen.manual_seed(_expert_seed(seed, 0 if inst is self.models[0] else 1))
+            seed_expert(inst, _expert_seed(seed, 0 if inst is self.models[0] else 1))
         out = Path(out_dir) if out_dir is not None else None
         trace_path = out / "trace.jsonl" if out is not None else None
         cfg = self.config
