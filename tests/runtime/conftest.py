@@ -72,6 +72,32 @@ class SlowController(ScriptedController):
             yield piece
 
 
+class PreparingController(SlowController):
+    """Test double: a controller with ``prepare(text)`` (as the torch controller has) that
+    takes ``prepare_s`` and notes what it was given, where and when (``time.perf_counter``)
+    - in ``prepared`` and, for a model in a worker process, in ``note_file``."""
+
+    def __init__(self, replies, prepare_s: float = 0.15, note_file: str | None = None,
+                 **kw) -> None:
+        super().__init__(replies, **kw)
+        self.prepare_s = prepare_s
+        self.note_file = note_file
+        self.prepared: list[tuple[str, float, float]] = []
+        self.streamed: list[tuple[str, float]] = []
+
+    def prepare(self, text: str) -> None:
+        t0 = time.perf_counter()
+        time.sleep(self.prepare_s)
+        self.prepared.append((text, t0, time.perf_counter()))
+        if self.note_file is not None:
+            with open(self.note_file, "a", encoding="utf-8") as f:
+                f.write(f"{os.getpid()} {text}\n")
+
+    def stream(self, inp: ControllerInput) -> Iterator[str]:
+        self.streamed.append((inp.text, time.perf_counter()))
+        yield from super().stream(inp)
+
+
 class RaisingController(ScriptedController):
     """Test double: raises on the text ``boom`` (a crashing model)."""
 

@@ -17,6 +17,7 @@ import pytest
 from tests.runtime.conftest import (
     REPLIES,
     DriftExpert,
+    PreparingController,
     RaisingController,
     SeedNotingExpert,
     SleepingController,
@@ -70,6 +71,21 @@ def test_both_models_infer_at_once_in_their_own_processes(robot, tmp_path) -> No
     assert np.median(work) < 0.015 and np.percentile(late, 90) < 0.02
     assert not rt.record.faults
     assert all(not rt._workers[m].process.process.is_alive() for m in ("I", "II"))
+
+
+def test_a_child_encodes_a_turn_s_words_before_its_image_is_sent(robot, tmp_path) -> None:
+    notes = tmp_path / "prepared.txt"
+    models = (ModelInstance(PreparingController(dict(REPLIES), piece_s=0.002, prepare_s=0.01,
+                                                note_file=str(notes)), DriftExpert()),
+              ModelInstance(SlowController(dict(REPLIES)), DriftExpert()))
+    with Runtime(models, robot, config=PROC) as rt:
+        pid = rt._workers["I"].process.process.pid
+        rt.say("what do you see")
+        rt.run_for(0.5)
+    assert notes.read_text().splitlines() == [f"{pid} what do you see"]
+    assert models[0].controller.prepared == []  # this process's copy stayed idle
+    speaks = [c.item for c in rt.record.commands if isinstance(c.item, ev.Speak)]
+    assert speaks and speaks[0].text.startswith("I can see") and not rt.record.faults
 
 
 def test_a_cancel_stops_the_child_within_one_piece(robot, tmp_path) -> None:

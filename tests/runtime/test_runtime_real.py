@@ -14,6 +14,7 @@ from tests.runtime.conftest import (
     SMALL,
     BlockingController,
     DriftExpert,
+    PreparingController,
     SlowController,
     assert_a_cancel_stops_the_turn_within_one_piece,
 )
@@ -152,6 +153,7 @@ class _RenderSpy(MujocoRobot):
         super().__init__(*a, **kw)
         self.loop_renders: list[str] = []
         self.snapshot_renders: list[str] = []
+        self.render_spans: list[tuple[float, float]] = []  # perf_counter start, end
         self.fail_after = fail_after
 
     def observe(self, *, render: bool = True):
@@ -163,7 +165,10 @@ class _RenderSpy(MujocoRobot):
         self.snapshot_renders.append(threading.current_thread().name)
         if self.fail_after is not None and len(self.snapshot_renders) > self.fail_after:
             raise OSError("camera unplugged")
-        return super().render_snapshot(snapshot)
+        t0 = time.perf_counter()
+        obs = super().render_snapshot(snapshot)
+        self.render_spans.append((t0, time.perf_counter()))
+        return obs
 
 
 def test_images_are_rendered_on_the_camera_thread_never_in_the_control_loop() -> None:
@@ -182,6 +187,29 @@ def test_images_are_rendered_on_the_camera_thread_never_in_the_control_loop() ->
     assert set(robot.snapshot_renders) == {"camera"}
     assert len(rt.frames) == len(rt.record.ticks) // 2  # every frame asked for, close() waits
     assert rt.frames[0].shape == (32, 32, 3)
+    robot.close()
+
+
+def test_a_turn_encodes_its_words_while_the_camera_renders_its_image() -> None:
+    robot = _RenderSpy(make_scene(["can", "toy", "basket"], seed=1), config=SMALL)
+    ctl = PreparingController(dict(REPLIES), piece_s=0.002, prepare_s=0.06)
+    models = (ModelInstance(ctl, DriftExpert()),
+              ModelInstance(SlowController(dict(REPLIES)), DriftExpert()))
+    with Runtime(models, robot, config=REAL) as rt:
+        rt.run_for(0.2)  # the warm-up's frame is too old for the turn: it needs a render
+        renders = len(robot.render_spans)
+        rt.say("what do you see")
+        rt.run_for(0.5)
+    assert [text for text, _, _ in ctl.prepared] == ["what do you see"]
+    _, p0, p1 = ctl.prepared[0]
+    turn_renders = robot.render_spans[renders:]
+    assert turn_renders
+    r0, r1 = turn_renders[0]
+    assert p0 < r0 < p1  # the image was rendered while the words were encoded ...
+    (streamed,) = [t for text, t in ctl.streamed if text == "what do you see"]
+    assert streamed >= max(p1, r1)  # ... and the reply began once it had both
+    speaks = [c.item for c in rt.record.commands if isinstance(c.item, ev.Speak)]
+    assert speaks and speaks[0].text.startswith("I can see") and not rt.record.faults
     robot.close()
 
 
@@ -221,11 +249,16 @@ class _AgeNotingRuntime(Runtime):
         self.ages: list[tuple[int, int]] = []
         super().__init__(*a, **kw)
 
-    def _request_observation(self):
+    def _ask_observation(self):
         asked = self.robot.observe(render=False).tick
-        obs = super()._request_observation()
-        self.ages.append((asked, obs.tick))
-        return obs
+        wait = super()._ask_observation()
+
+        def noting_wait():
+            obs = wait()
+            self.ages.append((asked, obs.tick))
+            return obs
+
+        return noting_wait
 
 
 def test_a_frame_handed_to_a_worker_is_at_most_the_allowed_ticks_old() -> None:

@@ -214,6 +214,11 @@ class TorchController:
         return self.net.memory(None, states, mask, self._task(task), vision=self._vision(image),
                                ref_slots=ref)
 
+    def prepare(self, text: str) -> None:
+        """Encode what the user said now, before the turn's image is there (the runtime
+        calls this while the camera renders); the turn then finds it in the text cache."""
+        self._text(text)
+
     # ---- Protocol ------------------------------------------------------------------
     def stream(self, inp: ControllerInput) -> Iterator[str]:
         """Greedy decoding, one piece per step (key/value-cached: one new row of the

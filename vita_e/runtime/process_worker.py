@@ -109,6 +109,12 @@ def _child(conn: mpc.Connection, pickled: bytes, cancelled: Any,
         if msg[0] == "seed":  # a new run: the expert's noise from its seed, as in-process
             seed_expert(instance, msg[1])
             continue
+        if msg[0] == "prepare":  # a turn's words, before its image (its job comes next)
+            prepare = getattr(instance.controller, "prepare", None)
+            if prepare is not None:
+                with contextlib.suppress(Exception):  # the turn itself raises it, reported
+                    prepare(msg[1])
+            continue
         token, command, instruction, votes, reference, obs = msg
         job = Job("child", command, instruction, end_votes_needed=votes, reference=reference,
                   cancelled=_SharedCancel(cancelled, token))  # type: ignore[arg-type]
@@ -247,6 +253,9 @@ class ProcessWorker(WorkerLoop):
         if isinstance(exc, _ChildError):  # the model raised in the child: its own message
             return str(exc)
         return super()._fault_reason(exc)
+
+    def _prepare(self, text: str) -> None:
+        self.process.conn.send(("prepare", text))  # the child encodes while we wait
 
     def _execute(self, job: Job, obs: Observation) -> None:
         """Send one job to the child and post what it returns, until its last message."""

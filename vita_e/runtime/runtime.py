@@ -17,13 +17,14 @@ is reported as a robot fault to the core.
 
 from __future__ import annotations
 
+import bisect
 import collections
 import contextlib
 import heapq
 import itertools
 import threading
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any, Literal, Protocol
@@ -199,7 +200,8 @@ class Runtime:
         if isinstance(self.clock, RealClock):
             self.record.clock_origin = self.clock.origin
         self.tick = 0
-        self.frames: list[np.ndarray] = []
+        self.frames: list[np.ndarray] = []  # the video, in tick order
+        self._frame_ticks: list[int] = []  # the robot tick of each frame
         self._uid = itertools.count(1)
         self._labels = itertools.count(1)
         self._seq = itertools.count()
@@ -234,7 +236,7 @@ class Runtime:
         self._trace = TraceWriter(trace, self.spec) if trace is not None else None
         self._workers: dict[str, ThreadWorker | ProcessWorker] = {}
         if self.clock.realtime:
-            args = (self._post_threadsafe, self._request_observation, self.clock.wait_until,
+            args = (self._post_threadsafe, self._ask_observation, self.clock.wait_until,
                     self._chunk_done_threadsafe)
             for name, inst in self.instances.items():
                 if self._processes:
@@ -491,6 +493,7 @@ class Runtime:
         self._jobs[key] = job
         self._gc_jobs()
         if self.clock.realtime:
+            job.submitted = self.clock.now()
             self._workers[job.model].submit(job)
         else:
             start = max(self.now, job.not_before, self._busy[job.model])
@@ -568,6 +571,8 @@ class Runtime:
     def _call(self, job: Job, kind: str, start: float, end: float, **extra: Any) -> None:
         if kind == "chunk" and self.clock.realtime:
             self._chunk_spans[job.model].append(end - max(job.not_before, 0.0))
+        if job.submitted is not None and job.asked is not None:  # real clock: where it waited
+            extra = {"submitted": round(job.submitted, 4), "asked": round(job.asked, 4), **extra}
         self.record.calls.append({"model": job.model, "kind": kind, "start": round(start, 4),
                                   "end": round(end, 4), **extra})
 
@@ -631,19 +636,28 @@ class Runtime:
                 continue
             return self.clock.wait_until(t)
 
-    def _request_observation(self) -> Observation:
-        """Worker threads: wait for the control loop (or its camera thread) to observe."""
+    def _ask_observation(self) -> Callable[[], Observation]:
+        """Worker threads: ask the control loop (or its camera thread) for an observation
+        now; the function returned waits for it (the worker may prepare meanwhile)."""
         done, box = threading.Event(), []
         with self._obs_lock:
             if self._closed:
                 raise RuntimeError("runtime closed")
             self._obs_requests.append((done, box))
         self._obs_wanted.set()
-        if not done.wait(timeout=2.0) or not box:
-            raise RuntimeError("no observation within 2 s (control loop stopped?)")
-        if isinstance(box[0], BaseException):
-            raise RuntimeError(f"camera: {type(box[0]).__name__}: {box[0]}") from box[0]
-        return box[0]
+
+        def wait() -> Observation:
+            if not done.wait(timeout=2.0) or not box:
+                raise RuntimeError("no observation within 2 s (control loop stopped?)")
+            if isinstance(box[0], BaseException):
+                raise RuntimeError(f"camera: {type(box[0]).__name__}: {box[0]}") from box[0]
+            return box[0]
+
+        return wait
+
+    def _request_observation(self) -> Observation:
+        """An observation, waited for (a worker with nothing to prepare meanwhile)."""
+        return self._ask_observation()()
 
     def _serve_observations(self) -> None:
         with self._obs_lock:
@@ -651,10 +665,10 @@ class Runtime:
         if not reqs:
             return
         if self._camera is not None:
+            tick = self.robot.observe(render=False).tick
             fresh = self._camera.latest
-            if fresh is not None and self.config.frame_reuse_ticks > 0 and (
-                    self.robot.observe(render=False).tick - fresh.tick
-                    <= self.config.frame_reuse_ticks):
+            reuse = self.config.frame_reuse_ticks
+            if fresh is not None and reuse > 0 and tick - fresh.tick <= reuse:
                 for done, box in reqs:
                     box.append(fresh)
                     done.set()
@@ -665,7 +679,7 @@ class Runtime:
                     box.append(obs if err is None else err)
                     done.set()
 
-            self._camera.submit(deliver)
+            self._camera.submit(deliver, tick=tick, urgent=True, reuse_ticks=reuse)
             return
         obs = self._render()
         for done, box in reqs:
@@ -677,25 +691,30 @@ class Runtime:
         assert self._camera is not None
         done, box = threading.Event(), []
         self._camera.submit(lambda obs, err: (box.append(obs if err is None else err),
-                                              done.set()))
+                                              done.set()), tick=self.robot.observe(render=False).tick)
         if not done.wait(timeout) or isinstance(box[0], BaseException):
             raise RuntimeError(f"camera: no image within {timeout:.0f} s"
                                f"{f' ({box[0]})' if box else ''}")
         return box[0]
 
     def _keep_frame(self, t: float) -> None:
-        """A frame for the video: rendered now (in the loop), or by the camera thread."""
+        """A frame for the video: rendered now (in the loop), or by the camera thread
+        (after any model's image; sharing the render of a model's image of this tick)."""
         if self._camera is None:
             self.frames.append(self._render().images["front"])
             return
+        tick = self.robot.observe(render=False).tick
 
         def keep(obs: Observation | None, err: BaseException | None) -> None:
-            if obs is not None:
-                self.frames.append(obs.images["front"])
-            else:
+            if obs is None:
                 self.record.notes.append((t, f"video frame not rendered: {err}"))
+                return
+            # a frame that shared a model's render can arrive before an older one
+            at = bisect.bisect_right(self._frame_ticks, tick)
+            self._frame_ticks.insert(at, tick)
+            self.frames.insert(at, obs.images["front"])
 
-        self._camera.submit(keep)
+        self._camera.submit(keep, tick=tick, urgent=False, reuse_ticks=0)
 
     # ---- ground truth for the record -------------------------------------------------
     def _start_judging(self, epoch: int, instruction: str) -> None:

@@ -55,7 +55,9 @@ class Job:
     reference: np.ndarray | None = None
     image: np.ndarray | None = None  # turns: the front image the call observed
     cancelled: threading.Event = field(default_factory=threading.Event)
-    started: float | None = None
+    submitted: float | None = None  # real clock: handed to the worker
+    asked: float | None = None  # real clock: the worker asked for its observation
+    started: float | None = None  # the observation arrived; the model starts
     finished: float | None = None
 
     @property
@@ -140,7 +142,9 @@ def warm_up(instance: ModelInstance, obs: Observation) -> None:
 
 
 Post = Callable[[ev.Event, Any], None]
-Observe = Callable[[], Observation]
+# ask for an observation now; the function returned waits for it (the worker may
+# prepare meanwhile: see WorkerLoop._prepare)
+Observe = Callable[[], Callable[[], Observation]]
 
 
 class WorkerLoop(abc.ABC):
@@ -184,6 +188,12 @@ class WorkerLoop(abc.ABC):
         """A reason to fault every job at once without running it (none here)."""
         return None
 
+    def _prepare(self, text: str) -> None:
+        """A turn, before its image is there: let the controller do what needs only the
+        words (a controller with ``prepare(text)``: the text encoder, see
+        :meth:`vita_e.policy.controller.TorchController.prepare`)."""
+        return None
+
     def _fault_reason(self, exc: Exception) -> str:
         return f"{type(exc).__name__}: {exc}"
 
@@ -207,7 +217,11 @@ class WorkerLoop(abc.ABC):
                 self._wait_until(job.not_before)
                 if job.cancelled.is_set():
                     continue
-                obs = self._observe()
+                job.asked = self._now()
+                wait = self._observe()
+                if isinstance(job.command, ev.StartInference):
+                    self._prepare(job.command.text)  # while the camera renders
+                obs = wait()
                 job.started = self._now()
                 self._execute(job, obs)
                 job.finished = self._now()
@@ -227,6 +241,11 @@ class ThreadWorker(WorkerLoop):
                  on_call: Callable[[Job, str, float, float], None] | None = None) -> None:
         self.instance = instance
         super().__init__(name, post, observe, wait_until, on_chunk, now, on_call)
+
+    def _prepare(self, text: str) -> None:
+        prepare = getattr(self.instance.controller, "prepare", None)
+        if prepare is not None:
+            prepare(text)
 
     def _execute(self, job: Job, obs: Observation) -> None:
         if isinstance(job.command, ev.StartInference):
