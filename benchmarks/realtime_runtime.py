@@ -6,8 +6,9 @@
    stop, a switch), side by side in one run (``VARIANTS``, each trial under every variant
    in turn): the camera images rendered in the control loop at CPython's 5 ms GIL switch
    interval (the configuration before), against the camera thread at 1 ms with a new
-   frame per call, with frames up to a tick old (shipped), and that with each model in a
-   process of its own (``workers="process"``; ``--variants`` picks some): missed
+   frame per call, with frames up to a tick old (the library's default, model threads),
+   and that with each model in a process of its own (``workers="process"``, the CLI's
+   real-clock default; ``--variants`` picks some): missed
    deadlines (a tick whose work overran the period, or that started a period late), tick jitter (start lateness, p50 / p99 / max) and tick work (wall, and
    the loop thread's CPU time: the gap is waiting for the GIL or a core); each missed
    tick is listed with its scenario, seed, timing and any collection that overlapped it.
@@ -321,8 +322,10 @@ VARIANTS = {  # name -> RuntimeConfig fields; the first is the baseline
                                                      "switch_interval_s": None,
                                                      "frame_reuse_ticks": 0},
     "camera thread, 1 ms GIL switch, a new frame per call": {"frame_reuse_ticks": 0},
-    "camera thread, 1 ms GIL switch, frames up to a tick old (shipped)": {},
-    "the same, each model in a process of its own": {"workers": "process"},
+    "camera thread, 1 ms GIL switch, frames up to a tick old, model threads "
+    "(the library's default)": {},
+    "the same, each model in a process of its own (the CLI's real-clock default)":
+        {"workers": "process"},
     "the shipped one with a fixed one-tick wait before a chunk observes (before)":
         {"chunk_pace_ticks": 1},
 }

@@ -129,6 +129,22 @@ def test_process_workers_on_the_simulated_clock_are_a_usage_error(capsys, comman
     assert "--workers process --clock sim: workers 'process' needs clock 'real'" in err
 
 
+@pytest.mark.parametrize(("flags", "workers"), [
+    (["--clock", "real"], "process"),  # the real clock's default: measured the better
+    (["--clock", "real", "--workers", "thread"], "thread"),
+    (["--clock", "sim"], "thread"),  # the simulated clock runs its calls in the loop
+])
+def test_the_workers_follow_the_clock_unless_given(flags, workers) -> None:
+    import argparse
+
+    from vita_e.scenario.cli import add_workers_option, runtime_config
+
+    p = argparse.ArgumentParser()
+    p.add_argument("--clock", choices=("sim", "real"), default="sim")
+    add_workers_option(p)
+    assert runtime_config(p.parse_args(flags)).workers == workers
+
+
 def test_demo_runs_the_whole_session_and_writes_video_and_picture(tmp_path, capsys) -> None:
     code = main(["demo", "--out", str(tmp_path)])
     out = capsys.readouterr().out

@@ -11,19 +11,23 @@ from vita_e.errors import InputError, positive
 
 
 def runtime_config(args: argparse.Namespace):  # -> RuntimeConfig
+    """The runtime's configuration from the flags. ``--workers`` left out: a process per
+    model on the real clock (measured the better, docs/runtime.md), none on the simulated
+    one (its calls run in the loop's thread)."""
     from vita_e.runtime import RuntimeConfig
 
+    workers = args.workers or ("process" if args.clock == "real" else "thread")
     try:  # the flags' combinations are checked once, by the config itself
         return RuntimeConfig(clock=args.clock, mode=getattr(args, "mode", "dual"),
-                             workers=args.workers)
+                             workers=workers)
     except ValueError as exc:
         raise InputError(f"--workers {args.workers} --clock {args.clock}: {exc}") from None
 
 
 def add_workers_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--workers", choices=("thread", "process"), default="thread",
-                   help="--clock real: each model instance on a thread of this process, or "
-                        "in a process of its own (docs/runtime.md)")
+    p.add_argument("--workers", choices=("thread", "process"), default=None,
+                   help="--clock real: each model instance in a process of its own "
+                        "(default), or on a thread of this process (docs/runtime.md)")
 
 
 def cmd_scenario_run(args: argparse.Namespace) -> int:
