@@ -182,3 +182,41 @@ def test_images_are_rendered_off_the_loop_and_a_dead_camera_stops_the_robot(serv
     assert last["cause"] == "client exiting" and last["tick"] <= c.record.ticks
     assert robot.mode is not RobotMode.READY  # stopping or stopped, not left running
     robot.close()
+
+
+def test_process_workers_are_started_once_shared_by_sessions_and_replaced_if_one_died(
+        tmp_path, robot):
+    from tests.server.conftest import scripted_models
+    from vita_e.fsm.spec import load_spec
+    from vita_e.robot.embodiment import PANDA
+    from vita_e.runtime import RuntimeConfig
+    from vita_e.server.server import ServerConfig, VitaServer
+
+    server = VitaServer(scripted_models(), load_spec(), PANDA,
+                        config=ServerConfig(port=0, out_dir=tmp_path, image_shape=(32, 32, 3)),
+                        runtime_config=RuntimeConfig(clock="real", workers="process"))
+    first = server.live_processes()
+    assert first is not None and all(p.alive for p in first.values())  # warm before serving
+    pids = {k: p.process.pid for k, p in first.items()}
+
+    def session() -> dict[str, str]:
+        c = RobotClient(robot, ClientConfig(url=st.url))
+        c.connect()
+        c.say("what do you see")
+        rec = c.run(stop_when=lambda cl: bool(cl.record.decisions) or cl.tick > 200)
+        c.close()
+        return rec.decisions
+
+    with ServerThread(server) as st:
+        assert session() == {"1": "answered"}
+        assert {k: p.process.pid for k, p in server.live_processes().items()} == pids
+        first["II"].kill()  # a child that died between two sessions
+        assert session() == {"1": "answered"}
+        now = server.live_processes()
+        assert all(p.alive for p in now.values())
+        assert not set(pids.values()) & {p.process.pid for p in now.values()}
+    assert all(not p.alive for p in now.values())  # stopped with the server
+    records = sorted(tmp_path.glob("session-*/record.json"))
+    assert len(records) == 2
+    faults = [f for r in records for f in json.loads(r.read_text())["faults"]]
+    assert all(f["model"] is None for f in faults), faults  # only the connections' ends

@@ -25,6 +25,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
     from vita_e.fsm.spec import load_spec
     from vita_e.robot.embodiment import PANDA
+    from vita_e.runtime import RuntimeConfig
     from vita_e.scenario.runner import load_models
     from vita_e.server.plain_policy import PlainPolicy, PolicyShape
     from vita_e.server.server import ServerConfig, VitaServer
@@ -50,7 +51,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     dim = len(emb.joint_names) + 1
     policy = PlainPolicy(policy_instance, PolicyShape(config.image_shape, dim, dim,
                                                       policy_instance.expert.chunk_size))
-    server = VitaServer(models, spec, emb, policy=policy, config=config)
+    server = VitaServer(models, spec, emb, policy=policy, config=config,
+                        runtime_config=RuntimeConfig(clock="real", workers=args.workers))
 
     async def main() -> None:
         loop = asyncio.get_running_loop()
@@ -158,6 +160,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--watchdog-ticks", type=int, default=5)
     p.add_argument("--audio", action="store_true", help="render speech with espeak-ng")
     p.add_argument("--out", default="runs/serve", help="session traces and records")
+    p.add_argument("--workers", choices=("process", "thread"), default="process",
+                   help="each model instance in a process of its own, started once and "
+                        "shared by the sessions (default), or on a thread of this process "
+                        "(docs/runtime.md)")
     p.set_defaults(func=cmd_serve)
 
     c = sub.add_parser("client", help="a 20 Hz robot client for a VITA-E server")

@@ -34,7 +34,9 @@ from websockets.exceptions import ConnectionClosed
 
 from vita_e.fsm.spec import Spec
 from vita_e.robot.embodiment import EmbodimentSpec
+from vita_e.robot.protocol import Observation, RobotMode
 from vita_e.runtime import ModelInstance, RuntimeConfig
+from vita_e.runtime.process_worker import ModelProcess, start_processes
 from vita_e.server import messages as m
 from vita_e.server.plain_policy import PlainPolicy, PolicyError
 from vita_e.server.rate_limit import TokenBucket
@@ -133,6 +135,11 @@ class VitaServer:
         self.policy = policy
         self.config = config or ServerConfig()
         self.runtime_config = runtime_config or RuntimeConfig(clock="real")
+        # workers "process": the two model children, started here (so the server is ready
+        # only once they are warm) and shared by every session; restarted if one died
+        self._processes: dict[str, ModelProcess] = {}
+        self._processes_lock = threading.Lock()
+        self.live_processes()
         self.session: RobotSession | None = None
         self._session_conn: _Conn | None = None
         self._observers: set[_Conn] = set()
@@ -152,6 +159,35 @@ class VitaServer:
             max_message_bytes=self.config.max_message_bytes,
             rate_limit_per_s=self.config.rate_limit_per_s)
         self._metadata_frame = encode(m.to_wire(self.metadata))
+
+    # ---- model processes (workers "process") ---------------------------------------------
+    def live_processes(self) -> dict[str, ModelProcess] | None:
+        """The two model children every session's runtime uses (None: thread workers);
+        any that died is replaced, both started anew (blocks while they load)."""
+        if self.runtime_config.workers != "process":
+            return None
+        with self._processes_lock:
+            if not self._processes or not all(p.alive for p in self._processes.values()):
+                for proc in self._processes.values():
+                    proc.stop()
+                self._processes = start_processes(
+                    dict(zip(("I", "II"), self.models, strict=True)),
+                    warm_obs=self._blank_observation())
+            return self._processes
+
+    def _blank_observation(self) -> Observation:
+        """What the children warm up on before any robot is there: a black image of the
+        metadata's shape and the state at zero (the first call's lazy set-up is paid)."""
+        dim = len(self.embodiment.joint_names)
+        image = np.zeros(self.config.image_shape, np.uint8)
+        return Observation({c: image for c in self.config.cameras}, np.zeros(dim + 1),
+                           np.zeros(dim), 0.0, 0, RobotMode.READY, True)
+
+    def close_processes(self) -> None:
+        with self._processes_lock:
+            for proc in self._processes.values():
+                proc.stop()
+            self._processes = {}
 
     # ---- HTTP side: /healthz and the API key ------------------------------------------
     def _process_request(self, connection: ServerConnection, request: Any) -> Any:
@@ -269,7 +305,8 @@ class VitaServer:
                           audio=self.config.audio,
                           first_observation_s=self.config.first_observation_s),
             self.runtime_config,
-            on_end=lambda why: loop.call_soon_threadsafe(self._session_over, conn, why))
+            on_end=lambda why: loop.call_soon_threadsafe(self._session_over, conn, why),
+            processes=self.live_processes if self._processes else None)
 
     def _session_over(self, conn: _Conn, why: str) -> None:
         """The session's thread has ended (a failure, no observation, or the drop): close
@@ -359,6 +396,7 @@ class VitaServer:
         if self.session is not None:
             self.session.lost("server shut down")
             self.session.join(3.0)
+        self.close_processes()
 
     def shutdown(self) -> None:
         """Thread-safe: stop serving (the robot is told to stop first)."""

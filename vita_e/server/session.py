@@ -15,7 +15,7 @@ import logging
 import queue
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,6 +26,7 @@ from vita_e.fsm import events as ev
 from vita_e.fsm.spec import Spec
 from vita_e.robot.embodiment import EmbodimentSpec
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
+from vita_e.runtime.process_worker import ModelProcess
 from vita_e.server import messages as m
 from vita_e.server.link import RemoteLink, RemoteRobot, observation_from
 
@@ -46,9 +47,13 @@ class RobotSession:
     def __init__(self, number: int, models: Sequence[ModelInstance], spec: Spec,
                  embodiment: EmbodimentSpec, send: Callable[[BaseModel], None],
                  config: SessionConfig, runtime_config: RuntimeConfig | None = None,
-                 on_end: Callable[[str], None] | None = None) -> None:
+                 on_end: Callable[[str], None] | None = None,
+                 processes: Callable[[], Mapping[str, ModelProcess] | None] | None = None
+                 ) -> None:
         """``on_end(why)`` is called from the control thread when the session is over
-        (the server closes the robot's connection if it is still open)."""
+        (the server closes the robot's connection if it is still open). ``processes``:
+        the model children to run on (workers "process"), asked for on the control
+        thread when the runtime starts (a restart of a dead one blocks only this session)."""
         self.number = number
         self.models = tuple(models)
         self.spec = spec
@@ -65,6 +70,7 @@ class RobotSession:
         self._client_silent = False
         self._ids: dict[int, str] = {}  # server uid -> client's utterance id
         self._on_end = on_end
+        self._processes = processes
         self._audio_jobs: queue.SimpleQueue[tuple[int, str, float] | None] = queue.SimpleQueue()
         if config.audio:  # espeak-ng takes ~100 ms a segment: never on the control thread
             threading.Thread(target=self._render_audio, name=f"audio-{number}",
@@ -140,9 +146,10 @@ class RobotSession:
         out = self.config.out_dir
         trace = out / f"session-{self.number}" / "trace.jsonl" if out is not None else None
         assert self.robot is not None
+        processes = self._processes() if self._processes is not None else None
         self.runtime = rt = Runtime(self.models, self.robot, config=self.runtime_config,  # type: ignore[arg-type]
                                     spec=self.spec, trace=trace, link=self.link,
-                                    on_command=self._on_command)
+                                    on_command=self._on_command, processes=processes)
         period = rt.period
         self._last_report = time.perf_counter()
         while not self._stop.is_set():
