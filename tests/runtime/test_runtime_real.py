@@ -284,7 +284,7 @@ def test_the_newest_frame_is_handed_over_only_while_it_is_a_tick_old() -> None:
         got: list = []
 
         def ask() -> None:
-            got.append(rt._request_observation())
+            got.append(rt._ask_observation()())
 
         for frame_tick, reused in ((2, True), (1, True), (0, False)):
             frame = dataclasses.replace(robot.observe(render=False), tick=frame_tick)

@@ -655,10 +655,6 @@ class Runtime:
 
         return wait
 
-    def _request_observation(self) -> Observation:
-        """An observation, waited for (a worker with nothing to prepare meanwhile)."""
-        return self._ask_observation()()
-
     def _serve_observations(self) -> None:
         with self._obs_lock:
             reqs, self._obs_requests = self._obs_requests, []
