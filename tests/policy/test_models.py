@@ -234,6 +234,29 @@ def test_eval_commands_print_the_contract(tmp_path: Path, capsys) -> None:
     assert out["trials"] == 1 and out["expert_success_rate"] == 1.0
 
 
+def test_the_vision_encoder_runs_once_per_image_content_not_per_array(controller,
+                                                                       monkeypatch) -> None:
+    # a model in a worker process gets every image as a new array (unpickled): the same
+    # reference for a whole task must not be encoded again at every call, and a buffer
+    # refilled in place with another image must be
+    calls = []
+    forward = controller.net.vision.forward
+    monkeypatch.setattr(controller.net.vision, "forward",
+                        lambda x: calls.append(1) or forward(x))
+    image, reference = _render(["can", "toy"], 11), _render(["can", "toy", "basket"], 12).copy()
+    task = "pick up the can"
+    counts = []
+    for img, ref in ((image, reference), (image.copy(), reference.copy())):
+        before = len(calls)
+        controller.generate(ControllerInput(img, "what are you doing?", task, reference=ref))
+        counts.append(len(calls) - before)
+    reference[100:120, 100:120] = 0  # the same buffer, another image
+    before = len(calls)
+    controller.generate(ControllerInput(image, "what are you doing?", task, reference=reference))
+    counts.append(len(calls) - before)
+    assert counts == [2, 0, 1]
+
+
 def test_the_reference_image_reaches_the_decoder_but_never_the_expert() -> None:
     # a controller with scene memory reads the reference image's object slots while acting;
     # the expert's hidden states (condition) are the current image's alone

@@ -140,8 +140,9 @@ class TorchController:
         self.text_encoder = text_encoder or shared_text_encoder()
         self.threads = threads
         self._text_cache: dict[str, tuple[torch.Tensor, torch.Tensor]] = {}
-        self._vision_cache: tuple[np.ndarray, bytes, dict[str, torch.Tensor]] | None = None
-        self._reference_cache: tuple[np.ndarray, bytes, dict[str, torch.Tensor]] | None = None
+        # the last image each was computed for (a copy) and the vision encoder's output
+        self._vision_cache: tuple[np.ndarray, dict[str, torch.Tensor]] | None = None
+        self._reference_cache: tuple[np.ndarray, dict[str, torch.Tensor]] | None = None
         self._lock = threading.Lock()
         v = self.cfg.vocab
         self.bos, self.eos, self.pad = v.index("<bos>"), v.index("<eos>"), v.index("<pad>")
@@ -191,17 +192,19 @@ class TorchController:
     @torch.no_grad()
     def _vision(self, image: np.ndarray, cache: str = "_vision_cache"
                 ) -> dict[str, torch.Tensor]:
-        """The vision encoder's output, computed once per image object: an action-loop
-        iteration asks for the [END] check and the expert's hidden states of one image;
-        the reference image (its own cache) stays the same for a whole task."""
-        probe = np.ascontiguousarray(image[::7, ::7]).tobytes()  # a buffer refilled in place
-        with self._lock:                                          # is not the same image
+        """The vision encoder's output, computed once per image: an action-loop iteration
+        asks for the [END] check and the expert's hidden states of one image; the
+        reference image (its own cache) stays the same for a whole task. The cache
+        compares contents (150 KB, ~50 us), not identity: a model in a worker process
+        gets every image as a new array (unpickled), and a buffer refilled in place is
+        not the same image."""
+        with self._lock:
             hit = getattr(self, cache)
-        if hit is not None and hit[0] is image and hit[1] == probe:
-            return hit[2]
+        if hit is not None and hit[0].shape == image.shape and np.array_equal(hit[0], image):
+            return hit[1]
         v = self.net.vision(torch.from_numpy(downsample(image)).unsqueeze(0))
         with self._lock:
-            setattr(self, cache, (image, probe, v))  # holding the image keeps its id unique
+            setattr(self, cache, (np.array(image, copy=True), v))
         return v
 
     @torch.no_grad()
