@@ -55,37 +55,44 @@ def cam():
     assert thread.close()
 
 
-def _start_a_frame(robot: GatedCamera, thread: CameraThread, tick: int, got: Got) -> None:
+def _ask(robot: GatedCamera, thread: CameraThread, tick: int, got: Got, *,
+         urgent: bool = False, reuse_ticks: int = 0) -> None:
+    """The robot at ``tick`` and a request then (default: a video frame)."""
     robot.tick = tick
-    thread.submit(got, tick=tick, urgent=False, reuse_ticks=0)
+    thread.submit(got, tick=tick, urgent=urgent, reuse_ticks=reuse_ticks)
+
+
+def _first_frame_rendering(robot: GatedCamera, thread: CameraThread, tick: int) -> Got:
+    got = Got()
+    _ask(robot, thread, tick, got)
+    assert robot.started.wait(5.0)  # being rendered (held at the gate)
+    return got
+
+
+def _render_all(robot: GatedCamera, thread: CameraThread) -> None:
+    robot.gate.set()
+    assert thread.close()
 
 
 def test_a_model_image_is_rendered_before_the_video_frames_queued_ahead_of_it(cam) -> None:
     robot, thread = cam
+    first = _first_frame_rendering(robot, thread, 0)
     frames, model = Got(), Got()
-    _start_a_frame(robot, thread, 0, frames)
-    assert robot.started.wait(5.0)  # frame 0 is being rendered
-    _start_a_frame(robot, thread, 2, frames)
-    _start_a_frame(robot, thread, 4, frames)
-    robot.tick = 5
-    thread.submit(model, tick=5, urgent=True, reuse_ticks=0)
-    robot.gate.set()
-    assert thread.close()
+    _ask(robot, thread, 2, frames)
+    _ask(robot, thread, 4, frames)
+    _ask(robot, thread, 5, model, urgent=True)
+    _render_all(robot, thread)
     assert robot.rendered == [0, 5, 2, 4]
-    assert frames.ticks == [0, 2, 4] and model.ticks == [5]
+    assert first.ticks == [0] and frames.ticks == [2, 4] and model.ticks == [5]
 
 
 def test_a_request_shares_a_render_only_of_a_tick_fresh_enough_for_it(cam) -> None:
     robot, thread = cam
-    frames, fresh, stale = Got(), Got(), Got()
-    _start_a_frame(robot, thread, 6, frames)
-    assert robot.started.wait(5.0)
-    robot.tick = 7
-    thread.submit(fresh, tick=7, urgent=True, reuse_ticks=1)  # tick 6 is 1 old: shared
-    robot.tick = 8
-    thread.submit(stale, tick=8, urgent=True, reuse_ticks=1)  # 2 old: a render of its own
-    robot.gate.set()
-    assert thread.close()
+    _first_frame_rendering(robot, thread, 6)
+    fresh, stale = Got(), Got()
+    _ask(robot, thread, 7, fresh, urgent=True, reuse_ticks=1)  # tick 6 is 1 old: shared
+    _ask(robot, thread, 8, stale, urgent=True, reuse_ticks=1)  # 2 old: a render of its own
+    _render_all(robot, thread)
     assert robot.rendered == [6, 8] and thread.renders == 2
     assert fresh.ticks == [6] and stale.ticks == [8]
 
@@ -93,29 +100,23 @@ def test_a_request_shares_a_render_only_of_a_tick_fresh_enough_for_it(cam) -> No
 def test_a_shared_queued_frame_moves_ahead_with_the_model_and_frames_keep_tick_order(
         cam) -> None:
     robot, thread = cam
+    first = _first_frame_rendering(robot, thread, 0)
     frames, model = Got(), Got()
-    _start_a_frame(robot, thread, 0, frames)
-    assert robot.started.wait(5.0)
-    _start_a_frame(robot, thread, 2, frames)
-    _start_a_frame(robot, thread, 4, frames)
-    robot.tick = 3
-    thread.submit(model, tick=3, urgent=True, reuse_ticks=1)  # the oldest queued: tick 2
-    robot.gate.set()
-    assert thread.close()
+    _ask(robot, thread, 2, frames)
+    _ask(robot, thread, 4, frames)
+    _ask(robot, thread, 3, model, urgent=True, reuse_ticks=1)  # the oldest queued: tick 2
+    _render_all(robot, thread)
     assert robot.rendered == [0, 2, 4] and thread.renders == 3
-    assert model.ticks == [2] and frames.ticks == [0, 2, 4]
+    assert model.ticks == [2] and first.ticks + frames.ticks == [0, 2, 4]
 
 
 def test_a_frame_of_the_tick_a_model_asked_for_costs_no_second_render(cam) -> None:
     robot, thread = cam
-    first, model, frame = Got(), Got(), Got()
-    _start_a_frame(robot, thread, 0, first)
-    assert robot.started.wait(5.0)
-    robot.tick = 4
-    thread.submit(model, tick=4, urgent=True, reuse_ticks=1)
-    thread.submit(frame, tick=4, urgent=False, reuse_ticks=0)
-    robot.gate.set()
-    assert thread.close()
+    _first_frame_rendering(robot, thread, 0)
+    model, frame = Got(), Got()
+    _ask(robot, thread, 4, model, urgent=True, reuse_ticks=1)
+    _ask(robot, thread, 4, frame)
+    _render_all(robot, thread)
     assert robot.rendered == [0, 4] and model.ticks == [4] and frame.ticks == [4]
 
 
