@@ -306,7 +306,7 @@ class VitaServer:
                           first_observation_s=self.config.first_observation_s),
             self.runtime_config,
             on_end=lambda why: loop.call_soon_threadsafe(self._session_over, conn, why),
-            processes=self.live_processes if self._processes else None)
+            processes=self.live_processes if self.runtime_config.workers == "process" else None)
 
     def _session_over(self, conn: _Conn, why: str) -> None:
         """The session's thread has ended (a failure, no observation, or the drop): close
