@@ -75,7 +75,7 @@ class CameraThread:
     def _shareable(self, tick: int, reuse_ticks: int | None) -> _Render | None:
         if reuse_ticks is None:
             return None
-        candidates = [self._current, *self._urgent, *list(self._frames)[:1]]
+        candidates = [self._current, *self._urgent, self._frames[0] if self._frames else None]
         fresh = [r for r in candidates if r is not None and tick - reuse_ticks <= r.tick <= tick]
         return max(fresh, key=lambda r: r.tick) if fresh else None
 

@@ -27,7 +27,7 @@ import pickle
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 from vita_e.fsm import events as ev
@@ -39,6 +39,7 @@ from vita_e.runtime.workers import (
     Observe,
     Post,
     WorkerLoop,
+    prepare_turn,
     run_chunk,
     run_turn,
     seed_expert,
@@ -110,10 +111,8 @@ def _child(conn: mpc.Connection, pickled: bytes, cancelled: Any,
             seed_expert(instance, msg[1])
             continue
         if msg[0] == "prepare":  # a turn's words, before its image (its job comes next)
-            prepare = getattr(instance.controller, "prepare", None)
-            if prepare is not None:
-                with contextlib.suppress(Exception):  # the turn itself raises it, reported
-                    prepare(msg[1])
+            with contextlib.suppress(Exception):  # the turn itself raises it, reported
+                prepare_turn(instance, msg[1])
             continue
         token, command, instruction, votes, reference, obs = msg
         job = Job("child", command, instruction, end_votes_needed=votes, reference=reference,
@@ -309,4 +308,21 @@ def start_processes(instances: dict[str, ModelInstance], warm_obs: Observation |
     return procs
 
 
-__all__ = ["ModelProcess", "ProcessWorker", "start_processes"]
+def live_processes(procs: Mapping[str, ModelProcess], instances: Sequence[ModelInstance],
+                   warm_obs: Callable[[], Observation | None]) -> dict[str, ModelProcess]:
+    """Children for models I and II kept over many runtimes (a scenario session, a
+    server): ``procs`` if every one is alive, else all stopped and started anew from
+    ``instances`` (blocks while they load), warmed up on ``warm_obs()``."""
+    if procs and all(p.alive for p in procs.values()):
+        return dict(procs)
+    stop_processes(procs)
+    return start_processes(dict(zip(("I", "II"), instances, strict=True)), warm_obs=warm_obs())
+
+
+def stop_processes(procs: Mapping[str, ModelProcess]) -> None:
+    for proc in procs.values():
+        proc.stop()
+
+
+__all__ = ["ModelProcess", "ProcessWorker", "start_processes", "live_processes",
+           "stop_processes"]

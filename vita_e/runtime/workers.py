@@ -124,6 +124,15 @@ def run_chunk(instance: ModelInstance, job: Job, obs: Observation) -> ChunkResul
     return ChunkResult(actions, None, obs.tick, check_s, time.perf_counter() - t1, said_end)
 
 
+def prepare_turn(instance: ModelInstance, text: str) -> None:
+    """A turn's words, before its image is there: a controller with ``prepare(text)``
+    (:meth:`vita_e.policy.controller.TorchController.prepare`: the text encoder) does
+    what needs only them; any other controller is left alone."""
+    prepare = getattr(instance.controller, "prepare", None)
+    if prepare is not None:
+        prepare(text)
+
+
 def seed_expert(instance: ModelInstance, seed: int) -> None:
     """Seed the expert's noise (``expert.generator``, if it has one) for a new run."""
     gen = getattr(instance.expert, "generator", None)
@@ -189,9 +198,7 @@ class WorkerLoop(abc.ABC):
         return None
 
     def _prepare(self, text: str) -> None:
-        """A turn, before its image is there: let the controller do what needs only the
-        words (a controller with ``prepare(text)``: the text encoder, see
-        :meth:`vita_e.policy.controller.TorchController.prepare`)."""
+        """A turn, before its image is there: :func:`prepare_turn` where the model runs."""
         return None
 
     def _fault_reason(self, exc: Exception) -> str:
@@ -243,9 +250,7 @@ class ThreadWorker(WorkerLoop):
         super().__init__(name, post, observe, wait_until, on_chunk, now, on_call)
 
     def _prepare(self, text: str) -> None:
-        prepare = getattr(self.instance.controller, "prepare", None)
-        if prepare is not None:
-            prepare(text)
+        prepare_turn(self.instance, text)
 
     def _execute(self, job: Job, obs: Observation) -> None:
         if isinstance(job.command, ev.StartInference):
@@ -258,4 +263,4 @@ class ThreadWorker(WorkerLoop):
 
 
 __all__ = ["ModelInstance", "Job", "Piece", "ChunkResult", "run_turn", "run_chunk",
-           "seed_expert", "warm_up", "WorkerLoop", "ThreadWorker"]
+           "prepare_turn", "seed_expert", "warm_up", "WorkerLoop", "ThreadWorker"]

@@ -15,6 +15,7 @@ from typing import Any
 
 from vita_e.fsm import events as ev
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
+from vita_e.runtime.process_worker import live_processes, stop_processes
 from vita_e.runtime.record import RunRecord
 from vita_e.runtime.workers import seed_expert
 from vita_e.scenario.judge import Verdict, judge
@@ -145,8 +146,7 @@ class ScenarioSession:
         self._processes: dict[str, Any] = {}  # workers "process": started once, per session
 
     def close(self) -> None:
-        for proc in self._processes.values():
-            proc.stop()
+        stop_processes(self._processes)
         self._processes = {}
         if self._robot is not None:
             self._robot.close()
@@ -166,13 +166,8 @@ class ScenarioSession:
         if one has died), their experts seeded for this trial as the in-process ones."""
         if self.config.clock != "real" or self.config.workers != "process":
             return None
-        from vita_e.runtime import start_processes
-
-        if not self._processes or not all(p.alive for p in self._processes.values()):
-            for proc in self._processes.values():
-                proc.stop()
-            self._processes = start_processes(dict(zip(("I", "II"), self.models, strict=True)),
-                                              warm_obs=robot.observe(render=True))
+        self._processes = live_processes(self._processes, self.models,
+                                         lambda: robot.observe(render=True))
         for k, proc in enumerate(self._processes.values()):
             proc.seed(_expert_seed(seed, k))
         return self._processes

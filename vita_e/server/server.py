@@ -36,7 +36,7 @@ from vita_e.fsm.spec import Spec
 from vita_e.robot.embodiment import EmbodimentSpec
 from vita_e.robot.protocol import Observation, RobotMode
 from vita_e.runtime import ModelInstance, RuntimeConfig
-from vita_e.runtime.process_worker import ModelProcess, start_processes
+from vita_e.runtime.process_worker import ModelProcess, live_processes, stop_processes
 from vita_e.server import messages as m
 from vita_e.server.plain_policy import PlainPolicy, PolicyError
 from vita_e.server.rate_limit import TokenBucket
@@ -167,12 +167,8 @@ class VitaServer:
         if self.runtime_config.workers != "process":
             return None
         with self._processes_lock:
-            if not self._processes or not all(p.alive for p in self._processes.values()):
-                for proc in self._processes.values():
-                    proc.stop()
-                self._processes = start_processes(
-                    dict(zip(("I", "II"), self.models, strict=True)),
-                    warm_obs=self._blank_observation())
+            self._processes = live_processes(self._processes, self.models,
+                                             self._blank_observation)
             return self._processes
 
     def _blank_observation(self) -> Observation:
@@ -185,8 +181,7 @@ class VitaServer:
 
     def close_processes(self) -> None:
         with self._processes_lock:
-            for proc in self._processes.values():
-                proc.stop()
+            stop_processes(self._processes)
             self._processes = {}
 
     # ---- HTTP side: /healthz and the API key ------------------------------------------
