@@ -26,6 +26,10 @@ timing:
     halt: 1                 # [HALT] decision: controlled stop, then hold
     fault: 1                # model or robot fault: controlled stop
     task_end: 2             # [END]: controlled stop, power kept
+  # The abstract robot of the checker and the monitors: after a stop of each category it is
+  # at rest within this many ticks, and holds with its power off (0, 1: brakes) or on (2:
+  # servo). Measured at full speed (docs/robot.md, stopping table): 0.016 s, 0.306 s, 0.306 s.
+  stop_ticks: {cat0: 1, cat1: 7, cat2: 7}
 
 control_language:
   # Control tokens; the first one in an output decides. See docs/control-language.md
@@ -67,15 +71,17 @@ model_machine:
     - {trigger: release, source: speaking, dest: idle}
     # Preemption ends a model's output (speech, action) but never a turn that is
     # still thinking: older turns are superseded explicitly (inputs.supersede_older).
-    - {trigger: preempt, source: [idle, speaking], dest: idle}
-    - {trigger: preempt, source: [acting, retracting], dest: idle, after: stop_action}
-    - {trigger: preempt, source: thinking, dest: thinking}
-    - {trigger: abort, source: thinking, dest: idle, after: cancel_turn}
-    - {trigger: abort, source: [idle, speaking], dest: idle}
-    - {trigger: abort, source: [acting, retracting], dest: idle, after: stop_action}
-    - {trigger: fail, source: thinking, dest: idle, after: fail_turn}
-    - {trigger: fail, source: [idle, speaking], dest: idle}
-    - {trigger: fail, source: [acting, retracting], dest: idle, after: stop_action}
+    # A preempted, aborted or failed model says nothing more: a reply of its that waits
+    # for the rest of its text is dropped (drop_speech).
+    - {trigger: preempt, source: [idle, speaking], dest: idle, after: drop_speech}
+    - {trigger: preempt, source: [acting, retracting], dest: idle, after: [stop_action, drop_speech]}
+    - {trigger: preempt, source: thinking, dest: thinking, after: drop_speech}
+    - {trigger: abort, source: thinking, dest: idle, after: [cancel_turn, drop_speech]}
+    - {trigger: abort, source: [idle, speaking], dest: idle, after: drop_speech}
+    - {trigger: abort, source: [acting, retracting], dest: idle, after: [stop_action, drop_speech]}
+    - {trigger: fail, source: thinking, dest: idle, after: [fail_turn, drop_speech]}
+    - {trigger: fail, source: [idle, speaking], dest: idle, after: drop_speech}
+    - {trigger: fail, source: [acting, retracting], dest: idle, after: [stop_action, drop_speech]}
 
 # The role machine, one per model; the reactions keep exactly one Active.
 role_machine:
@@ -219,16 +225,28 @@ invariants:
     trigger: halt_decided
     response: robot_stop_commanded
     within_ticks: 1
-  - id: halt_latched
-    statement: After [HALT] no motion is commanded again until a new [ACT] is acted on.
+  - id: halt_rests_robot
+    statement: After a live turn decides [HALT], the robot is at rest with its power off (a category 0 or 1 stop) within 8 ticks - 1 to command the stop, 7 for the arm to come to rest - unless a newer task has started.
+    kind: bounded_response
+    trigger: halt_decided
+    response: robot_at_rest_unpowered
+    within_ticks: 8
+  - id: stop_holds
+    statement: After any stop ([HALT], e-stop, fault or [END]) the robot gets no chunk and no retraction until a new task's action loop starts.
     kind: always
-    holds: not (halt_latch and motion_commanded)
+    holds: not (robot_stopped and robot_motion_commanded)
   - id: estop_within_one_tick
     statement: An e-stop input stops motion (category 0), cancels every inference and action loop, and silences the robot within 1 tick.
     kind: bounded_response
     trigger: estop_pressed
     response: estop_stop_commanded
     within_ticks: 1
+  - id: estop_rests_robot
+    statement: After an e-stop input the robot is at rest with its power off within 2 ticks (1 to command the category-0 stop, 1 to come to rest).
+    kind: bounded_response
+    trigger: estop_input
+    response: robot_at_rest_unpowered
+    within_ticks: 2
   - id: estop_latched
     statement: After an e-stop no motion is commanded until a reset and a new [ACT]; the reset restarts nothing.
     kind: always
@@ -319,6 +337,14 @@ invariants:
     trigger: speech_due
     response: speech_said
     within_ticks: 1
+  - id: decision_provenance
+    statement: Every decision recorded as answered, acted, halted, ignored or refused, every spoken reply and every started task is what the output of the live turn that owns it said (its own model, its own turn, its own instruction).
+    kind: always
+    holds: not foreign_output
+  - id: deadline_not_early
+    statement: A deadline fault comes only once the spec's deadline has passed - decision_deadline_ticks since the turn started, chunk_deadline_ticks since the latest chunk request (the tick of each counts).
+    kind: always
+    holds: not early_deadline
   - id: no_spurious_fault
     statement: A deadline fault only hits a model that owed something (an undecided turn, a requested chunk).
     kind: always

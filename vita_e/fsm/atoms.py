@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from vita_e.fsm import events as ev
+from vita_e.fsm.robot_model import AbstractRobot
 
 SPEAKING_OUTCOMES = frozenset({"answered", "halted", "acted", "refused"})
 REPLY_OUTCOMES = frozenset({"answered", "ignored"})
@@ -42,11 +43,21 @@ class Tracked:
     estop_latch: bool = False
     estop_reset_seen: bool = False
     retraction_open: int | None = None
-    closed_turns: set[int] = field(default_factory=set)  # turns whose output stream has ended
     owed_task: int | None = None  # the turn whose [ACT] has not started its action loop yet
     waiting_chunk: dict[str, int] = field(default_factory=dict)  # model -> epoch of an unanswered request
     ends_reported: set[tuple[str, int]] = field(default_factory=set)  # [END]s received since the last tick
     speech_of: dict[int, bool] = field(default_factory=dict)  # turns whose complete speech is not empty
+    # decision provenance: what each turn's own output said, as this monitor parsed it
+    received: dict[int, str] = field(default_factory=dict)  # turn -> its own output so far, while it streams
+    said: dict[int, tuple[str | None, str | None, str | None]] = field(default_factory=dict)
+    # (decision, instruction, speech); an [ACT] is "act" once its instruction is complete
+    turn_model: dict[int, str] = field(default_factory=dict)  # every user turn seen -> its model
+    owed_by: tuple[str, str | None] | None = None  # (model, instruction) of the [ACT] owed a loop
+    # deadline lower bounds: ticks since (and counting the tick of) a turn's start / a chunk request,
+    # counted up to the spec's deadline (more makes no difference)
+    turn_age: dict[int, int] = field(default_factory=dict)
+    request_age: dict[str, int] = field(default_factory=dict)
+    robot: AbstractRobot = AbstractRobot()
 
 
 @dataclass
@@ -60,6 +71,7 @@ class Segment:
     retracted: bool = False  # the segment has commanded a retraction
     thinking_at_start: frozenset[str] = frozenset()  # models with an undecided turn when the step began
     waiting_at_start: frozenset[str] = frozenset()  # models waiting for a chunk when the step began
+    ages_at_start: tuple[dict[str, int], dict[str, int]] = ({}, {})  # model -> age of its turn, its request
 
 
 @dataclass
@@ -69,6 +81,7 @@ class Position:
     view: dict[str, Any]
     t: Tracked
     seg: Segment
+    timing: Any  # the spec's timing
 
 
 def _is(cmd: Any, cls: type | tuple[type, ...]) -> bool:
@@ -104,6 +117,42 @@ def _spurious_deadline(p: Position) -> bool:
     return False
 
 
+# What each recorded outcome must have been decided as, by the turn's own output.
+DECIDED_AS = {"acted": ("act",), "refused": ("act",), "answered": ("respond", "end"), "halted": ("halt",),
+              "ignored": ("ignore", "malformed")}
+
+
+def _foreign_output(p: Position) -> bool:
+    """A decision, a task or a spoken reply that is not what the turn owning it produced."""
+    c, t = p.cmd, p.t
+    if isinstance(c, ev.Decided):
+        allowed = DECIDED_AS.get(c.outcome)
+        if allowed is None:  # superseded or failed: no output needed
+            return False
+        said = t.said.get(c.turn)  # type: ignore[arg-type]
+        return (said is None or said[0] not in allowed or t.turn_model.get(c.turn) != c.model  # type: ignore[arg-type]
+                or t.turn_uid.get(c.turn) != c.uid)  # type: ignore[arg-type]
+    if isinstance(c, ev.StartActionLoop):
+        return t.owed_by != (c.model, c.instruction)
+    if isinstance(c, ev.Speak) and c.turn in t.turn_uid:  # a reply to a user turn (not a report)
+        said = t.said.get(c.turn)
+        return said is None or said[2] != c.text or t.turn_model.get(c.turn) != c.model
+    return False
+
+
+def _early_deadline(p: Position) -> bool:
+    """A deadline fault before the spec's deadline has passed for what the model owes."""
+    c = p.cmd
+    if not _is(c, ev.FaultRecorded) or c.model is None:
+        return False
+    turn_ages, request_ages = p.seg.ages_at_start  # the fault's own reaction ends the turn first
+    if c.reason == "decision deadline":
+        return c.model in turn_ages and turn_ages[c.model] < p.timing.decision_deadline_ticks
+    if c.reason == "chunk deadline":
+        return c.model in request_ages and request_ages[c.model] < p.timing.chunk_deadline_ticks
+    return False
+
+
 def _stale_chunk(p: Position) -> bool:
     return _is(p.cmd, ev.ExecuteChunk) and p.t.alive_epoch.get(p.cmd.model) != p.cmd.epoch
 
@@ -124,6 +173,9 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "switch_without_retraction": ((ev.StartActionLoop,), False),
     "standby_speaks_out_of_turn": ((ev.Speak,), False),
     "foreign_end": ((ev.CancelActionLoop,), False),
+    "foreign_output": ((ev.Decided, ev.StartActionLoop, ev.Speak), False),
+    "early_deadline": ((ev.FaultRecorded,), False),
+    "robot_motion_commanded": ((ev.ExecuteChunk, ev.Retract), False),
 }
 VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
 
@@ -131,6 +183,10 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "exactly_one_active": _exactly_one_active,
     "only_active_acting_drives": _only_active_acting_drives,
     "halt_latch": lambda p: p.t.halt_latch,
+    "robot_stopped": lambda p: p.t.robot.stopped,
+    "robot_motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract)),
+    "foreign_output": _foreign_output,
+    "early_deadline": _early_deadline,
     "estop_latch": lambda p: p.t.estop_latch,
     "motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract, ev.StartActionLoop)),
     "at_most_one_stream": lambda p: not (_is(p.cmd, ev.Speak) and p.t.playing),
@@ -197,6 +253,13 @@ class _Closing:
     """A response given as a predicate over open keys."""
 
     closes: Callable[[Any], bool]
+
+
+@dataclass(frozen=True, slots=True)
+class _ClosingInTime:
+    """A response given as a predicate over open keys and the ticks each has left."""
+
+    closes: Callable[[Any, int], bool]
 
 
 def _estop_pressed(s: StepFacts) -> set[Any]:
@@ -337,6 +400,21 @@ def _loop_stopped(s: StepFacts) -> Any:
     return _Closing(lambda key: (key[1], key[2]) in cancelled)
 
 
+def _estop_input(s: StepFacts) -> set[Any]:
+    return {"estop"} if isinstance(s.event, ev.EStop) else set()
+
+
+def _at_rest_unpowered(s: StepFacts) -> Any:
+    """The abstract robot is at rest with its power off within the ticks left (it holds there:
+    ``stop_holds``), or a new task has started (which moves it again, as it should)."""
+    if any(isinstance(c, ev.StartActionLoop) for c in s.commands):
+        return ALL
+    robot = s.t_after.robot
+    if robot.powered:
+        return set()
+    return _ClosingInTime(lambda key, left: robot.at_rest_within(left))
+
+
 def _fault_reported(s: StepFacts) -> set[Any]:
     return {("fault", s.event.model)} if isinstance(s.event, ev.Fault) else set()
 
@@ -356,6 +434,7 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
     "speech_due": _speech_due,
     "halt_decided": _halt_decided,
     "estop_pressed": _estop_pressed,
+    "estop_input": _estop_input,
     "utterance_heard": lambda s: {s.event.uid} if isinstance(s.event, ev.Utterance) else set(),
     "interrupting_decision": _interrupting,
 }
@@ -371,6 +450,7 @@ RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
     "estop_stop_commanded": _estop_stop,
     "utterance_decided": lambda s: {c.uid for c in s.commands if isinstance(c, ev.Decided)},
     "speech_quiet": _speech_quiet,
+    "robot_at_rest_unpowered": _at_rest_unpowered,
 }
 
 

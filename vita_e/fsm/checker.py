@@ -5,6 +5,8 @@ Breadth-first, so the first violation found for an invariant has a shortest
 event sequence. States are canonical: identifiers are renumbered by order (the
 core only compares them), and the two models are named so that the Active one
 is ``I`` (the per-model machine does not know its name, so this is a symmetry).
+Task instructions are renamed in the order they first appear: the core and the
+monitors only pass them on and compare them, and the world asks for them alike.
 Leads-to invariants are checked on the explored graph by backward reachability.
 """
 
@@ -25,7 +27,13 @@ from typing import Any
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import Core, Id, UttId
-from vita_e.fsm.environment import EnvBounds, World, representative_outputs
+from vita_e.fsm.environment import (
+    EnvBounds,
+    Independence,
+    World,
+    instruction_of,
+    representative_outputs,
+)
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec
 
@@ -41,6 +49,7 @@ class CheckResult:
     counterexamples: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
     complete: bool = True
     bounds: dict[str, Any] = field(default_factory=dict)
+    worlds: dict[str, dict[str, Any]] = field(default_factory=dict)  # per world explored: its numbers
 
     @property
     def ok(self) -> bool:
@@ -48,7 +57,31 @@ class CheckResult:
 
     def to_json(self) -> dict[str, Any]:
         return {"states": self.states, "transitions": self.transitions, "seconds": round(self.seconds, 3),
-                "invariants": self.invariants, "counterexample": self.counterexample}
+                "invariants": self.invariants, "counterexample": self.counterexample, "worlds": self.worlds}
+
+
+def check_worlds(spec: Spec, worlds: dict[str, EnvBounds], **kwargs: Any) -> CheckResult:
+    """:func:`check` in each world; an invariant holds if it holds in every one. The
+    counterexample shown is the shortest of any world; ``worlds`` has each world's numbers."""
+    results = {name: check(spec, bounds, **kwargs) for name, bounds in worlds.items()}
+    invariants = {inv.id: ("violated" if any(r.invariants[inv.id] != "holds" for r in results.values())
+                           else "holds") for inv in spec.invariants}
+    detail: dict[str, str] = {}
+    counterexamples: dict[str, list[dict[str, Any]]] = {}
+    for name, r in results.items():
+        for k, v in r.violated_detail.items():
+            detail.setdefault(k, f"[{name}] {v}")
+        for k, v in r.counterexamples.items():
+            if k not in counterexamples or len(v) < len(counterexamples[k]):
+                counterexamples[k] = v
+    shortest = min(counterexamples.values(), key=len) if counterexamples else None
+    return CheckResult(sum(r.states for r in results.values()), sum(r.transitions for r in results.values()),
+                       sum(r.seconds for r in results.values()), invariants, shortest, detail, counterexamples,
+                       all(r.complete for r in results.values()),
+                       worlds={name: {"states": r.states, "transitions": r.transitions,
+                                      "seconds": round(r.seconds, 3), "complete": r.complete,
+                                      "violated": sorted(k for k, v in r.invariants.items() if v != "holds"),
+                                      "bounds": r.bounds} for name, r in results.items()})
 
 
 _SWAP = {"I": "II", "II": "I"}
@@ -69,6 +102,7 @@ class Canonical:
     swapped: bool
     max_id: int  # largest canonical id
     max_raw: int  # largest id in the concrete state
+    tasks: dict[str, str] | None = None  # concrete task -> canonical task, where they differ
 
 
 class Explorer:
@@ -82,6 +116,9 @@ class Explorer:
         if bounds.outputs is None:
             bounds = dataclasses.replace(bounds, outputs=representative_outputs(spec))
         self.bounds = bounds
+        self.independence = Independence(spec) if bounds.reduce_order else None
+        self.tasks = tuple(dict.fromkeys(t for t in map(instruction_of, bounds.outputs or ()) if t))
+        self._task_re = re.compile("|".join(map(re.escape, self.tasks))) if len(self.tasks) > 1 else None
         self.core = Core(spec)
         self.monitor = Monitor(spec)
 
@@ -95,7 +132,7 @@ class Explorer:
         on a model's name, so exchanging 'I' and 'II' in the text mirrors the state.
         """
         text = text if text is not None else repr(state)
-        swapped = state[0][0][0][0] == "II"  # the Active model is named I in the key
+        swapped = state[0].slots[0].name == "II"  # the Active model is named I in the key
         parts = _ID_RE.split(text)  # literal, tag, value, literal, tag, value, ..., literal
         tags, values = parts[1::3], parts[2::3]
         by_tag: dict[str, set[int]] = {}
@@ -106,12 +143,18 @@ class Explorer:
         literal = "#".join(parts[0::3])
         if swapped:
             literal = literal.replace("'II'", "\x01").replace("'I'", "'II'").replace("\x01", "'I'")
+        tasks = None
+        if self._task_re is not None:
+            order = list(dict.fromkeys(m.group(0) for m in self._task_re.finditer(literal)))
+            if order != list(self.tasks[:len(order)]):
+                tasks = dict(zip(order, self.tasks, strict=False))
+                literal = self._task_re.sub(lambda m: tasks.get(m.group(0), m.group(0)), literal)
         digest = hashlib.blake2b(literal.encode(), digest_size=16)
         digest.update("".join(tags).encode())
         digest.update(ranks.tobytes())
         max_id = max(table.values(), default=0)
         max_raw = max((v for _, v in table), default=0)
-        return Canonical(digest.digest(), table, swapped, max_id, max_raw)
+        return Canonical(digest.digest(), table, swapped, max_id, max_raw, tasks)
 
     def successors(self, state: tuple[Any, ...], max_id: int
                    ) -> list[tuple[Any, tuple[Any, ...] | None, Any]]:
@@ -121,7 +164,7 @@ class Explorer:
         next_id = max_id + 1
         view = self.core.view_of_snapshot(core_snap)
         out = []
-        for event in list(world.enabled(view, next_id, self.bounds)):
+        for event in list(world.enabled(view, next_id, self.bounds, self.independence)):
             if isinstance(event, ev.Utterance):
                 event = ev.Utterance(UttId(next_id), event.text)
             self.core.restore(core_snap, next_id + 1)
@@ -150,12 +193,22 @@ def _field_names(cls: type) -> tuple[str, ...]:
     return tuple(f.name for f in dataclasses.fields(cls))
 
 
+def _rename_tasks(text: str, tasks: dict[str, str]) -> str:
+    for i, (concrete, _) in enumerate(tasks.items()):
+        text = text.replace(concrete, f"\x00{i}\x00")
+    for i, (_, canonical) in enumerate(tasks.items()):
+        text = text.replace(f"\x00{i}\x00", canonical)
+    return text
+
+
 def _canonical_event(event: Any, canon: Canonical) -> Any:
     def conv(value: Any, name: str) -> Any:
         if isinstance(value, Id):
             return type(value)(canon.table.get((value.tag, int(value)), canon.max_id + 1))
         if canon.swapped and name == "model" and isinstance(value, str):
             return _SWAP.get(value, value)
+        if canon.tasks and isinstance(value, str):
+            return _rename_tasks(value, canon.tasks)
         return value
 
     cls = type(event)
@@ -192,7 +245,7 @@ def _expand_batch(batch: list[tuple[tuple[Any, ...], Canonical]], explorer: Expl
             else:
                 nc = explorer.canonical(nxt, info)
                 if ship_light:
-                    nc = Canonical(nc.key, {}, nc.swapped, nc.max_id, nc.max_raw)
+                    nc = Canonical(nc.key, {}, nc.swapped, nc.max_id, nc.max_raw, nc.tasks)
                     shipped = _WORKER["shipped"]
                     if nc.key in shipped:
                         nxt = ()  # the main process has this state already
@@ -301,12 +354,8 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     if first:
         shortest = min(first, key=lambda k: len(first[k][0]))
         counterexample = per_invariant[shortest]
-    b = bounds
     return CheckResult(len(parent), transitions, time.perf_counter() - start, invariants, counterexample,
-                       {k: v[1] for k, v in first.items()}, per_invariant, complete,
-                       {"late_outputs": b.late_outputs, "events_per_tick": b.events_per_tick,
-                        "result_lifetime": b.result_lifetime,
-                        "faults": b.faults, "outputs": list(b.outputs or ())})
+                       {k: v[1] for k, v in first.items()}, per_invariant, complete, bounds.to_dict())
 
 
 def replay_concrete(spec: Spec, bounds: EnvBounds, path: list[Any]) -> list[Any]:
@@ -325,6 +374,8 @@ def replay_concrete(spec: Spec, bounds: EnvBounds, path: list[Any]) -> list[Any]
                 return type(value)(back.get((value.tag, int(value)), fresh))
             if canon.swapped and name == "model" and isinstance(value, str):
                 return _SWAP.get(value, value)
+            if canon.tasks and isinstance(value, str):
+                return _rename_tasks(value, {c: t for t, c in canon.tasks.items()})
             return value
 
         event = type(canonical_event)(**{f.name: unmap(getattr(canonical_event, f.name), f.name)

@@ -18,7 +18,11 @@ def register(sub: Any) -> None:
     p.add_argument("--mutants", action="store_true", help="generate spec mutants and report which invariant kills each")
     p.add_argument("--only", default=None, help="with --mutants: only mutants whose id contains this")
     p.add_argument("--events-per-tick", type=int, default=None,
-                   help="environment bound: events between two ticks (default: the checker's)")
+                   help="environment bound: events between two ticks (default: each world's own)")
+    p.add_argument("--world", action="append", default=None, metavar="NAME",
+                   help="explore this world (repeatable; default: base). One of: " + ", ".join(_world_names()))
+    p.add_argument("--deep", action="store_true",
+                   help="explore every focused world and three arrivals a tick (what CI runs; minutes)")
     p.set_defaults(func=_verify)
 
     p = sub.add_parser("diagram", help="write Mermaid and Graphviz DOT diagrams of the machines")
@@ -38,6 +42,12 @@ def register(sub: Any) -> None:
     c.set_defaults(func=_trace_check)
 
 
+def _world_names() -> list[str]:
+    from vita_e.fsm.environment import WORLDS
+
+    return [name for name in WORLDS if name != "product"]
+
+
 def _bounds(args: argparse.Namespace) -> Any:
     from vita_e.fsm.environment import EnvBounds
 
@@ -48,21 +58,42 @@ def _bounds(args: argparse.Namespace) -> Any:
     return EnvBounds(events_per_tick=args.events_per_tick)
 
 
+def _worlds(args: argparse.Namespace) -> dict[str, Any]:
+    """The worlds to explore: --world names, --deep's, or the default; --events-per-tick applies to each."""
+    import dataclasses
+
+    from vita_e.fsm.environment import DEEP_WORLDS, DEFAULT_WORLDS, WORLDS
+
+    if args.events_per_tick is not None and args.events_per_tick < 1:
+        raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
+    names = args.world or (DEEP_WORLDS if args.deep else DEFAULT_WORLDS)
+    for name in names:
+        if name not in _world_names():
+            raise InputError(f"--world: unknown world {name!r} (one of: {', '.join(_world_names())})")
+    if args.events_per_tick is None:
+        return {name: WORLDS[name] for name in names}
+    return {f"{name}, {args.events_per_tick} a tick": dataclasses.replace(WORLDS[name], events_per_tick=args.events_per_tick)
+            for name in names}
+
+
 def _verify(args: argparse.Namespace) -> int:
-    from vita_e.fsm.checker import check
+    from vita_e.fsm.checker import check_worlds
     from vita_e.fsm.spec import load_spec_data, spec_from_data
 
     if args.mutants:
         return _verify_mutants(args)
     data, source = load_spec_data(args.spec)
     spec = spec_from_data(data, source)
-    result = check(spec, _bounds(args))
+    result = check_worlds(spec, _worlds(args))
     if args.json:
         print(json.dumps(result.to_json()))
     else:
         print(f"spec {source} (version {spec.spec_version})")
+        for name, w in result.worlds.items():
+            print(f"world {name}: {w['states']} states, {w['transitions']} transitions, {w['seconds']:.2f} s"
+                  + ("" if w["complete"] else " (INCOMPLETE)"))
         print(f"explored {result.states} states and {result.transitions} transitions in {result.seconds:.2f} s "
-              f"(bounds: {result.bounds})")
+              f"in {len(result.worlds)} world(s) (`vita-e verify --deep` explores more; docs/verification.md)")
         for inv in spec.invariants:
             status = result.invariants[inv.id]
             mark = "ok  " if status == "holds" else "FAIL"

@@ -15,10 +15,11 @@ output is parsed as it streams in; a decision is queued as soon as it is known
 from __future__ import annotations
 
 import functools
+import operator
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.machines import attach_machines
@@ -80,6 +81,54 @@ class RetractionId(Id):
 ID_KINDS: tuple[type[Id], ...] = (TurnId, UttId, EpochId, ChunkId, StreamId, RetractionId)
 
 
+class SlotState(NamedTuple):
+    """One model instance's part of a :class:`CoreState`: every attribute of its state."""
+
+    name: str
+    state: str
+    role: str
+    turn: Id | None  # live turn (while thinking)
+    uid: Id | None  # utterance of the live turn
+    age: int  # ticks since the live turn started (0 without one)
+    speech_turn: Id | None  # turn whose speech this model is to say
+    epoch: Id | None  # live action loop
+    instruction: str | None  # task (acting) or pending task (retracting)
+    chunk_wait: int | None  # ticks the outstanding chunk request has waited
+
+    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
+
+
+class CoreState(NamedTuple):
+    """The core's whole state (:meth:`Core.snapshot`). Hashable; its text shows every id as
+    ``T#3``, so the checker can renumber ids and mirror the model names in it. No order in it
+    depends on a model's name."""
+
+    slots: tuple[SlotState, ...]  # the Active model first
+    pending: tuple[tuple[Any, ...], ...]  # (arrival rank, kind, model, sorted data items)
+    decisions: tuple[tuple[Any, ...], ...]  # (turn, sorted decision items): parsed, not yet applied
+    speech_text: tuple[tuple[Id, str], ...]  # (turn, complete speech) not yet spoken
+    outputs: tuple[tuple[Id, str, str], ...]  # (turn, model, output received so far) still streaming
+    stream: Id | None
+    stream_owner: str | None
+    robot: str
+    last_chunk: tuple[Id, Id] | None
+    retraction: Id | None
+    halt_latched: bool
+    estop_latched: bool
+
+    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
+
+
+_slot_state = operator.attrgetter(*SlotState._fields)
+
+# What a Core holds besides its state: the spec and what is built from it, the id and arrival
+# counters (restored from the snapshot's ids), and the scratch space of one handle() call.
+# Every other attribute is the CoreState field of its name (less the underscore); a test checks.
+CORE_NOT_STATE = frozenset({"spec", "slots", "_ids", "_seq", "_out", "_ctx", "_errors", "_estop_seq",
+                            "_mode", "_reactions", "_triggers", "transition_log", "_priority",
+                            "_token_map", "_guards"})
+
+
 @dataclass(slots=True)
 class _Pending:
     """Something that arrived since the last tick, to be applied at the tick."""
@@ -88,6 +137,15 @@ class _Pending:
     kind: str  # a reaction event kind (see vocabulary.EVENT_KINDS)
     model: str | None  # the model the item comes from (None: the Active model)
     data: dict[str, Any]
+
+
+@dataclass(slots=True)
+class _LiveOutput:
+    """A turn's output while it streams: the text received so far restores its parser."""
+
+    model: str
+    parser: ControlLanguageParser
+    received: str = ""
 
 
 @dataclass(slots=True)
@@ -113,13 +171,19 @@ class _Slot:
     def __init__(self, core: Core, name: str) -> None:
         self.core = core
         self.name = name
-        self.turn: Id | None = None  # live turn (while thinking)
-        self.uid: Id | None = None  # utterance of the live turn
-        self.age = 0  # ticks since the live turn started
-        self.speech_turn: Id | None = None  # turn whose speech this model is to say
-        self.epoch: Id | None = None  # live action loop
-        self.instruction: str | None = None  # task (acting) or pending task (retracting)
-        self.chunk_wait: int | None = None  # ticks the outstanding chunk request has waited
+        # the state besides the machines' `state` and `role`: SlotState says what each holds
+        self.turn: Id | None = None
+        self.uid: Id | None = None
+        self.age = 0
+        self.speech_turn: Id | None = None
+        self.epoch: Id | None = None
+        self.instruction: str | None = None
+        self.chunk_wait: int | None = None
+
+    def clear_turn(self) -> None:
+        """The live turn has its decision, or is cancelled: the model owes no decision now."""
+        self.turn = self.uid = None
+        self.age = 0
 
     # -- guard ---------------------------------------------------------------
     def owns_speech(self) -> bool:
@@ -131,8 +195,7 @@ class _Slot:
         assert ctx is not None
         self.turn = core._new_id(TurnId)
         self.uid = ctx.data["uid"]
-        self.age = 0
-        core._parsers[self.turn] = (self.name, core._new_parser())
+        core._outputs[self.turn] = _LiveOutput(self.name, core._new_parser())
         context = core._current_task()
         core._emit(ev.StartInference(self.name, self.turn, self.uid, ctx.data.get("text", ""),
                                      context))
@@ -149,13 +212,14 @@ class _Slot:
         core = self.core
         core._emit(ev.CancelInference(self.name, self.turn))
         core._emit(ev.Decided(self.uid, outcome, self.name, self.turn))  # type: ignore[arg-type]
-        core._parsers.pop(self.turn, None)
+        core._outputs.pop(self.turn, None)
         core._forget_turn(self.turn)
-        self.turn = self.uid = None
+        self.clear_turn()
 
     def finish_turn(self) -> None:
-        self.core._parsers.pop(self.turn, None) if self.turn is not None else None
-        self.turn = self.uid = None
+        if self.turn is not None:
+            self.core._outputs.pop(self.turn, None)
+        self.clear_turn()
 
     def queue_speech(self) -> None:
         core, ctx = self.core, self.core._ctx
@@ -185,6 +249,12 @@ class _Slot:
         self.chunk_wait = None
         self.instruction = None
 
+    def drop_speech(self) -> None:
+        """A reply of this model that waits for the rest of its text is not said."""
+        if self.speech_turn is not None:
+            turn, self.speech_turn = self.speech_turn, None
+            self.core._forget_turn(turn)
+
     def hold_task(self) -> None:
         """Keep the decided instruction; it starts once retraction is done."""
         ctx = self.core._ctx
@@ -199,11 +269,11 @@ class Core:
         self.spec = spec or load_spec()
         self._ids = 0
         self._seq = 0
-        self._tick = 0
         self._out: list[ev.Command] = []
         self._pending: list[_Pending] = []
         self._ctx: _Ctx | None = None
         self._errors: list[tuple[str, BaseException]] = []
+        self._estop_seq: int | None = None  # arrival of the e-stop latched in the current tick
         self.slots: dict[str, _Slot] = {}
         initial_active = self.spec.role_machine.initial_active
         for name in ev.MODELS:
@@ -211,7 +281,7 @@ class Core:
             attach_machines(slot, self.spec, active=(name == initial_active),
                             on_exception=functools.partial(self._on_exception, name))
             self.slots[name] = slot
-        self._parsers: dict[Id, tuple[str, ControlLanguageParser]] = {}
+        self._outputs: dict[Id, _LiveOutput] = {}
         self._decisions: dict[Id, dict[str, Any]] = {}  # parsed but not yet applied
         self._speech_text: dict[Id, str] = {}
         self._stream: Id | None = None
@@ -221,7 +291,6 @@ class Core:
         self._retraction: Id | None = None
         self._halt_latched = False
         self._estop_latched = False
-        self._estop_seq: int | None = None  # arrival of the e-stop latched in the current tick
         self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
         self._reactions = self._index_reactions(self.spec.reactions)
         self._triggers = frozenset(self.spec.model_triggers) | frozenset(self.spec.role_triggers)
@@ -280,8 +349,9 @@ class Core:
 
     # ------------------------------------------------------------ observation --
     @property
-    def tick_count(self) -> int:
-        return self._tick
+    def last_id(self) -> int:
+        """The newest id handed out (:meth:`restore` continues after the one it is given)."""
+        return self._ids
 
     def active(self) -> str:
         # with a broken spec no model may be Active; the one_active invariant reports that,
@@ -305,53 +375,51 @@ class Core:
             "pending": len(self._pending),
         }
 
-    def view_of_snapshot(self, snap: tuple[Any, ...]) -> dict[str, Any]:
+    def view_of_snapshot(self, snap: CoreState) -> dict[str, Any]:
         """:meth:`view` of a snapshot, without restoring it."""
-        slots = snap[0]
         return {
-            "states": {v[0]: v[1] for v in slots},
-            "roles": {v[0]: v[2] for v in slots},
-            "modes": {v[0]: self._mode[v[1]] for v in slots},
-            "robot": snap[7],
-            "stream": snap[5],
-            "halt_latched": snap[10],
-            "estop_latched": snap[11],
-            "pending": len(snap[1]),
+            "states": {s.name: s.state for s in snap.slots},
+            "roles": {s.name: s.role for s in snap.slots},
+            "modes": {s.name: self._mode[s.state] for s in snap.slots},
+            "robot": snap.robot,
+            "stream": snap.stream,
+            "halt_latched": snap.halt_latched,
+            "estop_latched": snap.estop_latched,
+            "pending": len(snap.pending),
         }
 
     # -------------------------------------------------------- snapshotting --
-    def snapshot(self) -> tuple[Any, ...]:
-        """The whole state as a hashable tuple (for the exhaustive checker)."""
+    def snapshot(self) -> CoreState:
+        """The whole state, every field as it is (for the exhaustive checker and its tests)."""
         # Active first, each with its name: no order in a snapshot depends on a model's name,
         # so exchanging the names I and II in it gives the snapshot of the mirrored state.
-        slots = tuple(
-            (s.name, s.state, s.role, s.turn, s.uid, s.age if s.state == "thinking" else 0, s.speech_turn,
-             s.epoch, s.instruction, s.chunk_wait if s.state == "acting" else None)
-            for s in self._by_role()
-        )
+        slots = tuple(SlotState(*_slot_state(s)) for s in self._by_role())
         pending = tuple((rank, p.kind, p.model, tuple(sorted(p.data.items())))
                         for rank, p in enumerate(sorted(self._pending, key=lambda p: p.seq), 1))
         decisions = tuple(sorted((t, tuple(sorted(d.items()))) for t, d in self._decisions.items()))
         speech = tuple(sorted(self._speech_text.items()))
-        parsers = tuple(sorted((t, p.pristine, m) for t, (m, p) in self._parsers.items()))
-        return (slots, pending, decisions, speech, parsers, self._stream, self._stream_owner, self._robot,
-                self._last_chunk, self._retraction, self._halt_latched, self._estop_latched)
+        outputs = tuple(sorted((t, o.model, o.received) for t, o in self._outputs.items()))
+        return CoreState(slots, pending, decisions, speech, outputs, self._stream, self._stream_owner,
+                         self._robot, self._last_chunk, self._retraction, self._halt_latched,
+                         self._estop_latched)
 
-    def restore(self, snap: tuple[Any, ...], next_id: int) -> None:
-        """Set the state from :meth:`snapshot` output. Live parsers are not restorable."""
-        (slots, pending, decisions, speech, parsers, self._stream, self._stream_owner, self._robot,
-         self._last_chunk, self._retraction, self._halt_latched, self._estop_latched) = snap
-        if any(not pristine for _, pristine, _ in parsers):
-            raise ValueError("cannot restore a core with a partly parsed model output")
-        for values in slots:
-            s = self.slots[values[0]]
-            (_, s.state, s.role, s.turn, s.uid, s.age, s.speech_turn, s.epoch, s.instruction,
-             s.chunk_wait) = values
-        self._pending = [_Pending(seq, kind, model, dict(data)) for seq, kind, model, data in pending]
+    def restore(self, snap: CoreState, next_id: int) -> None:
+        """Set the state from :meth:`snapshot` output; ``next_id`` is above every id in it."""
+        for values in snap.slots:
+            slot = self.slots[values.name]
+            for f, value in zip(SlotState._fields, values, strict=True):
+                setattr(slot, f, value)
+        self._pending = [_Pending(seq, kind, model, dict(data)) for seq, kind, model, data in snap.pending]
         self._seq = max((p.seq for p in self._pending), default=0)
-        self._decisions = {t: dict(d) for t, d in decisions}
-        self._speech_text = dict(speech)
-        self._parsers = {t: (m, self._new_parser()) for t, _, m in parsers}
+        self._decisions = {t: dict(d) for t, d in snap.decisions}
+        self._speech_text = dict(snap.speech_text)
+        self._outputs = {}
+        for turn, model, received in snap.outputs:
+            parser = self._new_parser()
+            parser.feed(received)  # the same text brings a new parser to the same point
+            self._outputs[turn] = _LiveOutput(model, parser, received)
+        (self._stream, self._stream_owner, self._robot, self._last_chunk, self._retraction,
+         self._halt_latched, self._estop_latched) = snap[5:]
         self._ids = next_id
 
     # ------------------------------------------------------------ internals --
@@ -403,15 +471,16 @@ class Core:
 
     # -- model output ------------------------------------------------------
     def _on_model_output(self, event: ev.ModelOutput) -> None:
-        entry = self._parsers.get(event.turn)  # type: ignore[call-overload]
-        if entry is None or entry[0] != event.model:
+        live = self._outputs.get(event.turn)  # type: ignore[call-overload]
+        if live is None or live.model != event.model:
             self._emit(ev.Dropped("model_output", event.model, event.turn, "turn not live"))
             return
-        _, parser = entry
+        text = event.text if isinstance(event.text, str) else str(event.text)
+        live.received += text
         try:
-            results = parser.feed(event.text if isinstance(event.text, str) else str(event.text))
+            results = live.parser.feed(text)
             if event.final:
-                results += parser.finish()
+                results += live.parser.finish()
         except Exception as exc:  # the parser is total; this is a last line of defence
             results = [DecisionKnown("malformed")]
             self._errors.append((event.model, exc))
@@ -434,7 +503,7 @@ class Core:
                 else:  # [ACT] without a usable instruction: spoken as a reply, no motion
                     self._queue_decision(event.model, turn, "respond", downgraded="act_without_instruction")
             elif isinstance(item, OutputFinished):
-                self._parsers.pop(turn, None)
+                self._outputs.pop(turn, None)
 
     def _queue_decision(self, model: str, turn: Id, decision: str, **extra: Any) -> None:
         slot = self.slots[model]
@@ -448,7 +517,6 @@ class Core:
 
     # -- the tick ----------------------------------------------------------
     def _on_tick(self) -> None:
-        self._tick += 1
         items, self._pending = self._pending, []
         ranked = sorted(items, key=lambda p: (self._rank(p), p.seq))
         for item in ranked:
@@ -632,7 +700,7 @@ class Core:
             return
         self._emit(ev.Decided(ctx.data["uid"], outcome, ctx.slot.name, ctx.data.get("turn")))
         if ctx.slot.turn == ctx.data.get("turn"):
-            ctx.slot.turn = ctx.slot.uid = None  # the turn has its decision
+            ctx.slot.clear_turn()  # the turn has its decision
 
 
 def _stop(cause: str) -> Callable[[Core, _Ctx], None]:

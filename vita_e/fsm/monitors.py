@@ -8,10 +8,12 @@ only events, commands and the state view.
 from __future__ import annotations
 
 import ast
+import dataclasses
 import itertools
+import operator
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.atoms import (
@@ -28,6 +30,7 @@ from vita_e.fsm.atoms import (
     Segment,
     StepFacts,
     Tracked,
+    _ClosingInTime,
 )
 from vita_e.fsm.spec import Invariant, Spec
 from vita_e.policy.control_language import (
@@ -122,6 +125,7 @@ class Monitor:
         self._plans_at: dict[type, list[_Always]] = {}  # command class -> plans to evaluate at it
         self._bounded = [inv for inv in spec.invariants if inv.kind == "bounded_response"]
         self.leads_to = [inv for inv in spec.invariants if inv.kind == "leads_to"]
+        self._rest_judged = [inv.id for inv in self._bounded if inv.response == "robot_at_rest_unpowered"]
         self.t = Tracked()
         # open obligations of bounded-response invariants: id -> {key: ticks waited}; absent = none
         self.obligations: dict[str, dict[Any, int]] = {}
@@ -144,17 +148,19 @@ class Monitor:
         violations: list[Violation] = []
         thinking = frozenset(m for m, _ in t.live_turns.values())
         waiting = frozenset(t.waiting_chunk)
-        seg = Segment(None, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting)
+        ages = ({m: t.turn_age.get(turn, 0) for turn, (m, _) in t.live_turns.items()}, dict(t.request_age))
+        seg = Segment(None, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting, ages)
         for cmd in commands:
             cls = type(cmd)
             if cls is ev.Applied:
-                seg = Segment(cmd.pattern, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting)
+                seg = Segment(cmd.pattern, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting,
+                              ages)
             plans = self._plans_at.get(cls)
             if plans is None:
                 plans = self._plans_at[cls] = [p for p in self._always if not p.end_only and (
                     p.classes is None or issubclass(cls, p.classes))]
             if plans:
-                pos = Position(event, cmd, view, self.t, seg)
+                pos = Position(event, cmd, view, self.t, seg, self.spec.timing)
                 for plan in plans:
                     if not plan.pred(pos):
                         violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
@@ -164,7 +170,7 @@ class Monitor:
             if cls is ev.Retract:
                 seg.retracted = True
             self._observe_command(cmd)
-        pos = Position(event, None, view, self.t, seg)
+        pos = Position(event, None, view, self.t, seg, self.spec.timing)
         for plan in self._at_end:
             if not plan.pred(pos):
                 violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
@@ -180,28 +186,19 @@ class Monitor:
         return STATE_ATOMS[atom](view)
 
     # ----------------------------------------------------- snapshot support --
-    def snapshot(self) -> tuple[Any, ...]:
-        t = self.t
-        return (tuple(sorted(t.live_turns.items())), tuple(sorted(t.dead_turns)),
-                tuple(sorted(t.turn_uid.items())), t.latest_uid,
-                tuple(sorted(t.used_streams)), tuple(sorted(t.playing)),
-                tuple(sorted(t.alive_epoch.items(), key=lambda kv: kv[1])),
-                t.halt_latch, t.estop_latch, t.estop_reset_seen, t.retraction_open, tuple(sorted(t.closed_turns)),
-                t.owed_task, tuple(sorted(t.speech_of.items())),
-                tuple(sorted(t.waiting_chunk.items(), key=lambda kv: kv[1])),
-                tuple(sorted(t.ends_reported, key=lambda me: me[1])),
-                tuple(_sorted_obligations(self.obligations.get(inv.id)) for inv in self._bounded))
+    def snapshot(self) -> MonitorState:
+        """Everything the monitor has learnt, every field of :class:`Tracked` (frozen), and its
+        open obligations. No order in it depends on a model's name or an id's value."""
+        obligations = tuple(_sorted_obligations(self.obligations.get(inv.id)) for inv in self._bounded)
+        return MonitorState(*_freeze_tracked(self.t), obligations)
 
-    def restore(self, snap: tuple[Any, ...]) -> None:
-        (live, dead, turn_uid, latest, used, playing, alive, hl, el, ers, ro, closed, owed, speech, waiting,
-         ends, obl) = snap
-        self.t = Tracked(live_turns=dict(live), dead_turns=set(dead), turn_uid=dict(turn_uid), latest_uid=latest,
-                         used_streams=set(used), playing=set(playing), alive_epoch=dict(alive), halt_latch=hl,
-                         estop_latch=el, estop_reset_seen=ers, retraction_open=ro, closed_turns=set(closed),
-                         owed_task=owed, speech_of=dict(speech), waiting_chunk=dict(waiting),
-                         ends_reported=set(ends))
-        self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obl, strict=True) if v}
+    def restore(self, snap: MonitorState) -> None:
+        self.t = _thaw_tracked(snap)
+        obligations = snap.obligations
+        self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obligations, strict=True) if v}
         self._parsers = {}
+        for turn, text in self.t.received.items():  # the same text brings a new parser to the same point
+            self._parser(turn).feed(text)
 
     def forget_ids_except(self, keep: set[tuple[str, int]]) -> None:
         """Drop remembered dead ids that can no longer occur (exhaustive checker only).
@@ -215,23 +212,49 @@ class Monitor:
         if self.t.latest_uid and all(self.t.latest_uid < u for u in uids):
             self.t.latest_uid = 0  # older than every utterance that can still speak: compares like 0
         self.t.dead_turns = {i for i in self.t.dead_turns if kept(i)}
-        self.t.closed_turns = {i for i in self.t.closed_turns if kept(i)}
         self.t.speech_of = {k: v for k, v in self.t.speech_of.items() if kept(k)}
         self.t.used_streams = {i for i in self.t.used_streams if kept(i)}
         self.t.turn_uid = {k: v for k, v in self.t.turn_uid.items() if kept(k)}
+        self.t.turn_model = {k: v for k, v in self.t.turn_model.items() if kept(k)}
+        self.t.said = {k: v for k, v in self.t.said.items() if kept(k)}
 
     # ------------------------------------------------------------ internals --
     def _moving(self) -> bool:
         return bool(self.t.alive_epoch) or self.t.retraction_open is not None
 
+    def _parser(self, turn: int) -> ControlLanguageParser:
+        parser = self._parsers.get(turn)
+        if parser is None:
+            parser = self._parsers[turn] = ControlLanguageParser(**self._parser_args)  # type: ignore[arg-type]
+        return parser
+
+    def _forget_live_turn(self, turn: int, cancelled: bool) -> None:
+        """The turn has its decision; a cancelled one also has no output stream any more (a decided
+        one streams on: the rest of its speech may still come)."""
+        self.t.live_turns.pop(turn, None)
+        self.t.turn_age.pop(turn, None)
+        if cancelled:
+            self.t.received.pop(turn, None)
+            self._parsers.pop(turn, None)
+
     def _observe_event(self, event: Any) -> list[tuple[int, str]]:
         t = self.t
         decisions: list[tuple[int, str]] = []
-        if isinstance(event, ev.SpeechFinished):
+        if isinstance(event, ev.Tick):  # time passes before the core acts on it
+            if t.robot.phase == "stopping" and not any(self.obligations.get(i) for i in self._rest_judged):
+                t.robot = t.robot.at_tick()
+            n = self.spec.timing.decision_deadline_ticks
+            t.turn_age = {turn: min(age + 1, n) for turn, age in t.turn_age.items()}
+            n = self.spec.timing.chunk_deadline_ticks
+            t.request_age = {model: min(age + 1, n) for model, age in t.request_age.items()}
+        elif isinstance(event, ev.SpeechFinished):
             t.playing.discard(event.stream)
         elif isinstance(event, ev.RetractionDone):
+            t.robot = t.robot.after_report(event)
             if t.retraction_open == event.retraction:
                 t.retraction_open = None
+        elif isinstance(event, ev.ChunkExecuted):
+            t.robot = t.robot.after_report(event)
         elif isinstance(event, ev.ChunkReady | ev.TaskComplete):
             if t.waiting_chunk.get(event.model) == event.epoch:
                 del t.waiting_chunk[event.model]
@@ -239,68 +262,81 @@ class Monitor:
                 t.ends_reported.add((event.model, event.epoch))
         elif isinstance(event, ev.EStop):
             t.estop_latch, t.estop_reset_seen = True, False
-            t.owed_task = None
+            t.owed_task = t.owed_by = None
         elif isinstance(event, ev.EStopReset):
             if t.estop_latch:
                 t.estop_reset_seen = True
-        elif isinstance(event, ev.ModelOutput) and event.turn in t.live_turns \
-                and t.live_turns[event.turn][0] == event.model and event.turn not in t.closed_turns:
-            parser = self._parsers.get(event.turn)
-            if parser is None:
-                parser = self._parsers[event.turn] = ControlLanguageParser(**self._parser_args)
+        elif isinstance(event, ev.ModelOutput) and event.turn in t.received \
+                and t.turn_model.get(event.turn) == event.model:  # the turn's own, still open stream
+            parser = self._parser(event.turn)
             items = parser.feed(str(event.text))
-            if event.final:
+            t.received[event.turn] += str(event.text)
+            if event.final:  # output after the end of the stream means nothing
                 items += parser.finish()
                 self._parsers.pop(event.turn, None)
-                t.closed_turns.add(event.turn)  # output after the end of the stream means nothing
+                del t.received[event.turn]
+            decision, instruction, speech = t.said.get(event.turn, (None, None, None))
             for item in items:
-                if isinstance(item, SpeechComplete) and item.text:
-                    t.speech_of[event.turn] = True  # only whether there is something to say matters
+                if isinstance(item, SpeechComplete):
+                    speech = item.text
+                    if item.text:
+                        t.speech_of[event.turn] = True  # only whether there is something to say matters
                 if isinstance(item, DecisionKnown) and item.decision != "act":
+                    decision = item.decision
                     decisions.append((event.turn, item.decision))
                 elif isinstance(item, InstructionComplete):
-                    decisions.append((event.turn, "act" if item.text else "respond"))
+                    decision, instruction = ("act", item.text) if item.text else ("respond", None)
+                    decisions.append((event.turn, decision))
+            if (decision, instruction, speech) != (None, None, None):
+                t.said[event.turn] = (decision, instruction, speech)
         return decisions
 
     def _observe_command(self, cmd: Any) -> None:
         t = self.t
+        t.robot = t.robot.after_command(cmd, self.spec.timing.stop_ticks)
         if isinstance(cmd, ev.StartInference):
             t.live_turns[cmd.turn] = (cmd.model, cmd.uid)
             t.turn_uid[cmd.turn] = cmd.uid
+            t.turn_model[cmd.turn] = cmd.model
+            t.turn_age[cmd.turn] = 1  # routed at a tick: that tick counts
+            t.received[cmd.turn] = ""  # its output stream is open
         elif isinstance(cmd, ev.CancelInference):
-            t.live_turns.pop(cmd.turn, None)
-            self._parsers.pop(cmd.turn, None)
+            self._forget_live_turn(cmd.turn, cancelled=True)
             t.dead_turns.add(cmd.turn)
         elif isinstance(cmd, ev.Decided):
             if cmd.turn is not None:
-                t.live_turns.pop(cmd.turn, None)
-                self._parsers.pop(cmd.turn, None)
+                self._forget_live_turn(cmd.turn, cancelled=cmd.outcome in ("superseded", "failed"))
             if cmd.outcome in SPEAKING_OUTCOMES:
                 t.latest_uid = max(t.latest_uid, cmd.uid)
             if cmd.outcome == "halted":
                 t.halt_latch = True
             elif cmd.outcome == "acted":
-                t.owed_task = cmd.turn
+                said = t.said.get(cmd.turn)  # type: ignore[arg-type]
+                t.owed_task, t.owed_by = cmd.turn, (cmd.model, said[1] if said else None)  # type: ignore[assignment]
                 t.halt_latch = False
                 if t.estop_reset_seen:
                     t.estop_latch = t.estop_reset_seen = False
         elif isinstance(cmd, ev.RequestChunk):
             t.waiting_chunk[cmd.model] = cmd.epoch
+            t.request_age[cmd.model] = 1  # requested at a tick: that tick counts
         elif isinstance(cmd, ev.StartActionLoop):
             t.alive_epoch[cmd.model] = cmd.epoch
-            t.owed_task = None
+            t.owed_task = t.owed_by = None
         elif isinstance(cmd, ev.CancelActionLoop):
             if t.alive_epoch.get(cmd.model) == cmd.epoch:
                 del t.alive_epoch[cmd.model]
+                t.request_age.pop(cmd.model, None)
             if t.waiting_chunk.get(cmd.model) == cmd.epoch:
                 del t.waiting_chunk[cmd.model]
         elif isinstance(cmd, ev.Halt):
             t.alive_epoch.clear()
             t.waiting_chunk.clear()
+            t.request_age.clear()
             t.retraction_open = None
-            t.owed_task = None
+            t.owed_task = t.owed_by = None
         elif isinstance(cmd, ev.FaultRecorded):
-            t.owed_task = None
+            if cmd.model is None or (t.owed_by is not None and t.owed_by[0] == cmd.model):
+                t.owed_task = t.owed_by = None  # the fault ends the task it owed (a Standby's does not)
         elif isinstance(cmd, ev.Retract):
             t.retraction_open = cmd.retraction
         elif isinstance(cmd, ev.Speak):
@@ -352,6 +388,10 @@ class Monitor:
             closed = RESPONSES[inv.response](facts)  # type: ignore[index]
             if closed is ALL:
                 open_.clear()
+            elif isinstance(closed, _ClosingInTime):
+                left = inv.within_ticks - 1  # type: ignore[operator]
+                for key in [k for k, waited in open_.items() if closed.closes(k, left - waited)]:
+                    del open_[key]
             elif callable(getattr(closed, "closes", None)):
                 for key in [k for k in open_ if closed.closes(k)]:
                     del open_[key]
@@ -361,6 +401,44 @@ class Monitor:
             if not open_:
                 del self.obligations[inv.id]
         return self._count_ticks(fresh) if isinstance(event, ev.Tick) else []
+
+
+def _freezer(annotation: str) -> tuple[type | None, Callable[[Any], Any] | None]:
+    """How a Tracked field is frozen into the snapshot (and thawed back): containers become
+    tuples sorted by id, never by model name, so a mirrored state freezes alike."""
+    if annotation.startswith("dict[str"):  # model -> id or count: by value
+        return dict, lambda d: tuple(sorted(d.items(), key=operator.itemgetter(1)))
+    if annotation.startswith("dict"):  # id -> anything: by id
+        return dict, lambda d: tuple(sorted(d.items()))
+    if annotation.startswith("set[tuple[str"):  # (model, id): by id
+        return set, lambda x: tuple(sorted(x, key=operator.itemgetter(1)))
+    if annotation.startswith("set"):
+        return set, lambda x: tuple(sorted(x))
+    return None, None
+
+
+_FREEZERS = {f.name: _freezer(str(f.type)) for f in dataclasses.fields(Tracked)}
+_TRACKED_FIELDS = tuple(_FREEZERS)
+
+
+class MonitorState(NamedTuple("_MonitorState", [(f, Any) for f in (*_TRACKED_FIELDS, "obligations")])):  # type: ignore[misc]
+    """The monitor's snapshot: every field of :class:`Tracked`, frozen, then the open obligations."""
+
+    __slots__ = ()
+    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
+
+
+def _freeze_tracked(t: Tracked) -> list[Any]:
+    out = []
+    for name, (_, freeze) in _FREEZERS.items():
+        value = getattr(t, name)
+        out.append(freeze(value) if freeze is not None else value)
+    return out
+
+
+def _thaw_tracked(values: Any) -> Tracked:
+    return Tracked(*(kind(v) if kind is not None else v
+                     for (kind, _), v in zip(_FREEZERS.values(), values, strict=False)))
 
 
 def _sorted_obligations(open_: dict[Any, int] | None) -> tuple[tuple[Any, int], ...]:

@@ -123,7 +123,7 @@ def run_mutants(data: dict[str, Any], bounds: EnvBounds | None = None,
         except SpecError as exc:  # the schema itself rejects it: killed statically
             yield MutantResult(m, ["schema"], invalid=str(exc))
             continue
-        quick = random_walks(spec, bounds)
+        quick = random_walks(spec)  # through the product of every world's misbehaviour
         if quick:
             yield MutantResult(m, quick)
             continue
@@ -132,17 +132,21 @@ def run_mutants(data: dict[str, Any], bounds: EnvBounds | None = None,
         yield MutantResult(m, killed, equivalent=None if killed else equivalent.get(m.id), states=r.states)
 
 
-def random_walks(spec: Any, bounds: EnvBounds | None = None, walks: int = 150, depth: int = 60,
+def random_walks(spec: Any, bounds: EnvBounds | None = None, walks: int = 200, depth: int = 80,
                  seed: int = 0) -> list[str]:
     """Seeded random walks through the same explorer: a cheap first try at killing a mutant.
+    By default they walk the product world (every way the world misbehaves at once, every
+    order of arrivals), which no exhaustive search covers whole.
 
     Returns the invariants violated on some walk (empty: nothing found; the exhaustive
     search decides)."""
+    import dataclasses
     import random
 
     from vita_e.fsm.checker import Explorer
+    from vita_e.fsm.environment import WORLDS
 
-    explorer = Explorer(spec, bounds)
+    explorer = Explorer(spec, bounds or dataclasses.replace(WORLDS["product"], reduce_order=False))
     rng = random.Random(seed)
     init = explorer.initial()
     init_c = explorer.canonical(init)

@@ -41,6 +41,17 @@ class StopCategories(_Strict):
     task_end: Literal[0, 1, 2] = 2
 
 
+class StopTicks(_Strict):
+    """Ticks the robot takes to come to rest after a stop of each category (the abstract robot)."""
+
+    cat0: StrictInt = Field(default=1, ge=0)
+    cat1: StrictInt = Field(default=7, ge=0)
+    cat2: StrictInt = Field(default=7, ge=0)
+
+    def of(self, category: int) -> int:
+        return int(getattr(self, f"cat{category}"))
+
+
 class Timing(_Strict):
     control_hz: StrictInt = Field(gt=0)
     chunk_size: StrictInt = Field(gt=0)
@@ -48,6 +59,7 @@ class Timing(_Strict):
     chunk_deadline_ticks: StrictInt = Field(gt=0)
     speech_words_per_second: float = Field(gt=0)
     stop_category: StopCategories = StopCategories()
+    stop_ticks: StopTicks = StopTicks()
 
 
 class TokenDef(_Strict):

@@ -48,6 +48,7 @@ MODEL_CALLBACKS = (
     "hold_task",  # keep the decided instruction until retraction is done
     "start_action",  # new action epoch; start the action loop on the instruction
     "stop_action",  # end the action loop (if any) and drop its pending task
+    "drop_speech",  # a reply still waiting for its text is not said
 )
 
 GLOBAL_EFFECTS = (
