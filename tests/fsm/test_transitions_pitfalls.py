@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import itertools
+import sys
+
 import pytest
 from helpers import ScriptedRun
-from transitions import Machine
+from transitions import Machine, MachineError
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import _Slot
-from vita_e.fsm.machines import attach_machines, model_machine_config
+from vita_e.fsm.machines import attach_machines
 from vita_e.fsm.spec import load_spec
 
 SPEC = load_spec()
@@ -103,7 +106,115 @@ def test_a_raising_callback_inside_the_halt_reaction_still_stops(monkeypatch):
     assert not any(isinstance(c, ev.ExecuteChunk) for c in run.since(mark))
 
 
+def _probe_class(spec):
+    """A model object for attach_machines: every callback the spec names records its call
+    (and the state it ran in); every condition answers from ``conditions``."""
+    trs = spec.model_machine.transitions + spec.role_machine.transitions
+    callbacks = {c for t in trs for c in (*t.prepare, *t.before, *t.after)}
+    guards = {c for t in trs for c in (*t.conditions, *t.unless)}
+
+    class Probe:
+        name = "I"
+
+        def __init__(self) -> None:
+            self.calls: list[tuple[str, str]] = []
+            self.errors: list[BaseException] = []
+            self.conditions: dict[str, bool] = {}
+            self.reenter: str | None = None  # fire this trigger from inside the next callback
+
+    def recorder(cb):
+        def method(self):
+            self.calls.append((cb, self.state))
+            if self.reenter is not None:
+                trigger, self.reenter = self.reenter, None
+                getattr(self, trigger)()
+                self.calls.append((f"{cb} returned", self.state))
+        return method
+
+    for cb in callbacks:
+        setattr(Probe, cb, recorder(cb))
+    for g in guards:
+        setattr(Probe, g, lambda self, g=g: self.conditions[g])
+    return Probe, sorted(guards)
+
+
+def _built(probe_cls, spec, state=None, active=True):
+    probe = probe_cls()
+    model_machine, role_machine = attach_machines(
+        probe, spec, active=active, on_exception=lambda *a, **k: probe.errors.append(sys.exc_info()[1]))
+    if state is not None:
+        model_machine.set_state(state, model=probe)
+    return probe, model_machine, role_machine
+
+
+def _expected(transitions, state, trigger, conditions):
+    """What the spec says (state, trigger) does: the first transition whose guards hold."""
+    for t in transitions:
+        if t.trigger == trigger and state in t.source and all(conditions[c] for c in t.conditions) \
+                and not any(conditions[c] for c in t.unless):
+            return t
+    return None
+
+
+def _assert_queued(probe_cls, guards):
+    """A trigger fired inside a callback runs after the current transition has finished
+    (queued=True), not nested in the middle of it."""
+    hear = next(t for t in SPEC.model_machine.transitions if t.trigger == "hear" and t.after)
+    probe, _, _ = _built(probe_cls, SPEC, hear.source[0])
+    probe.conditions = dict.fromkeys(guards, False)
+    probe.reenter = "abort"
+    probe.hear()
+    names = [c for c, _ in probe.calls]
+    first = hear.after[0]  # it fires `abort`, which must wait until `hear` is done
+    assert names[: len(hear.after) + 1] == [first, f"{first} returned", *hear.after[1:]], names
+    assert probe.errors == []
+
+
 def test_machines_are_built_from_the_spec_not_restated():
-    config = model_machine_config(SPEC)
-    assert config["states"] == SPEC.model_states
-    assert [t["trigger"] for t in config["transitions"]] == [t.trigger for t in SPEC.model_machine.transitions]
+    """Fire every trigger in every state on machines built by attach_machines and compare what
+    they do with the spec: the destination, the callbacks in order, and a refusal (an error to
+    on_exception, the state kept) for every trigger the spec does not allow there; and a trigger
+    fired from a callback is queued."""
+    probe_cls, guards = _probe_class(SPEC)
+    mm, rm = SPEC.model_machine, SPEC.role_machine
+    # fresh machines start where the spec says, both roles
+    for active, role in ((True, "active"), (False, "standby")):
+        probe, model_machine, role_machine = _built(probe_cls, SPEC, active=active)
+        assert (probe.state, probe.role) == (mm.initial, role)
+        # only the spec's triggers exist (no auto transitions such as to_idle)
+        assert set(model_machine.events) == set(SPEC.model_triggers)
+        assert set(role_machine.events) == set(SPEC.role_triggers)
+        assert not any(hasattr(probe, f"to_{s}") for s in SPEC.model_states + ["active", "standby"])
+    checked = 0
+    for state, trigger, bits in itertools.product(SPEC.model_states, SPEC.model_triggers,
+                                                  itertools.product((False, True), repeat=len(guards))):
+        conditions = dict(zip(guards, bits, strict=True))
+        probe, _, _ = _built(probe_cls, SPEC, state)
+        probe.conditions = conditions
+        getattr(probe, trigger)()
+        spec_tr = _expected(mm.transitions, state, trigger, conditions)
+        where = f"{trigger} in {state} with {conditions}"
+        if spec_tr is None:
+            allowed = any(trigger == t.trigger and state in t.source for t in mm.transitions)
+            if allowed:  # allowed in this state, but no guard holds: nothing happens, no error
+                assert (probe.state, probe.errors, probe.calls) == (state, [], []), where
+            else:  # the spec does not allow it here: refused, reported, state kept
+                assert probe.state == state, where
+                assert len(probe.errors) == 1 and isinstance(probe.errors[0], MachineError), where
+        else:
+            assert probe.errors == [], where
+            assert probe.state == spec_tr.dest, where
+            expected_calls = [*spec_tr.prepare, *spec_tr.before, *spec_tr.after]
+            assert [c for c, _ in probe.calls] == expected_calls, where
+        checked += 1
+    assert checked >= len(SPEC.model_states) * len(SPEC.model_triggers)
+    # the role machine: promote/demote in each role
+    for role, trigger in itertools.product(["active", "standby"], SPEC.role_triggers):
+        probe, _, _ = _built(probe_cls, SPEC, active=(role == "active"))
+        getattr(probe, trigger)()
+        spec_tr = next((t for t in rm.transitions if t.trigger == trigger and role in t.source), None)
+        if spec_tr is None:
+            assert probe.role == role and len(probe.errors) == 1, (role, trigger)
+        else:
+            assert (probe.role, probe.errors) == (spec_tr.dest, []), (role, trigger)
+    _assert_queued(probe_cls, guards)

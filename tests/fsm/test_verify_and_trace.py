@@ -9,8 +9,8 @@ from helpers import ScriptedRun
 
 from vita_e.cli import main
 from vita_e.fsm import events as ev
-from vita_e.fsm.checker import check
-from vita_e.fsm.environment import EnvBounds
+from vita_e.fsm.checker import check, check_worlds
+from vita_e.fsm.environment import DEEP_WORLDS, DEFAULT_WORLDS, WORLDS
 from vita_e.fsm.mutants import generate, load_equivalent, run_mutants
 from vita_e.fsm.spec import load_spec, load_spec_data, spec_from_data
 from vita_e.fsm.trace import TraceWriter
@@ -22,7 +22,8 @@ DATA, _ = load_spec_data()
 def test_default_spec_holds_exhaustively_with_json_contract(capsys):
     assert main(["verify", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
-    assert set(result) == {"states", "transitions", "seconds", "invariants", "counterexample"}
+    assert set(result) == {"states", "transitions", "seconds", "invariants", "counterexample", "worlds"}
+    assert set(result["worlds"]) == {"base"} and result["worlds"]["base"]["complete"]
     assert result["states"] > 10_000 and result["transitions"] > result["states"]
     assert result["invariants"] == {inv.id: "holds" for inv in SPEC.invariants}
     assert result["counterexample"] is None
@@ -50,7 +51,9 @@ def test_a_broken_spec_fails_with_the_shortest_counterexample(tmp_path, capsys):
     assert result["invariants"]["halt_stops_motion"] == "violated"
     assert result["counterexample"]
     mutant = spec_from_data(yaml.safe_load(path.read_text()))
-    events = [ev.event_from_dict(e) for e in check(mutant).counterexamples["halt_stops_motion"]]
+    # judged by that invariant alone, the breadth-first search stops at its shortest counterexample
+    alone = mutant.model_copy(update={"invariants": [i for i in mutant.invariants if i.id == "halt_stops_motion"]})
+    events = [ev.event_from_dict(e) for e in check(alone, stop_at_first=True).counterexamples["halt_stops_motion"]]
     # the counterexample replays: the same events really violate the invariant
     run = ScriptedRun(spec=mutant, check=False)
     for e in events:
@@ -80,8 +83,27 @@ def test_widening_the_decision_deadline_breaks_the_input_bound():
 
 
 def test_swapping_estop_priority_is_rejected_or_caught():
+    # the schema rejects the swap: the e-stop input must have the highest priority
     results = list(run_mutants(DATA, only="swap_priorities:estop<->emergency_stop"))
-    assert results and all(r.killed_by for r in results)
+    assert [r.killed_by for r in results] == [["schema"]]
+    assert "e-stop" in results[0].invalid
+    # and the rule is not all that stands in the way: the checker finds what the swap breaks.
+    # The schema would refuse this spec, so it is built past it on purpose (model_copy does not
+    # validate); workers=1 because the checker's worker processes rebuild the spec through the schema.
+    priorities = list(SPEC.priorities)
+    i, j = priorities.index("estop"), priorities.index("emergency_stop")
+    priorities[i], priorities[j] = priorities[j], priorities[i]
+    swapped = SPEC.model_copy(update={"priorities": priorities})
+    assert swapped.priorities[0] == "emergency_stop"
+    result = check(swapped, stop_at_first=True, workers=1)
+    assert result.invariants["estop_within_one_tick"] == "violated", result.violated_detail
+    # the counterexample replays on the swapped spec: an e-stop and a [HALT] in one tick
+    events = [ev.event_from_dict(e) for e in result.counterexamples["estop_within_one_tick"]]
+    assert any(isinstance(e, ev.EStop) for e in events)
+    run = ScriptedRun(spec=swapped, check=False)
+    for e in events:
+        run.send(e)
+    assert any(v.invariant == "estop_within_one_tick" for v in run.violations)
 
 
 def test_every_mutant_is_generated_once_and_equivalents_have_reasons():
@@ -92,12 +114,16 @@ def test_every_mutant_is_generated_once_and_equivalents_have_reasons():
         assert len(reason) > 20
 
 
-def test_deeper_bound_three_events_per_tick_also_holds():
-    """Three contending events in one tick (the default is two); takes a minute or two."""
-    result = check(SPEC, EnvBounds(events_per_tick=3))
+def test_every_deep_world_also_holds():
+    """`vita-e verify --deep`: every focused world (any model faulting and stale reports; late,
+    second and wrong-turn output; split output; same-tick utterances; three arrivals a tick),
+    each exhaustively. Takes minutes."""
+    worlds = {name: WORLDS[name] for name in DEEP_WORLDS if name not in DEFAULT_WORLDS}
+    result = check_worlds(SPEC, worlds)
     assert result.complete
     assert result.ok, result.violated_detail
-    assert result.states > check(SPEC).states
+    base = check(SPEC).states
+    assert all(w["states"] > base for w in result.worlds.values()), result.worlds  # each adds to the base
 
 
 def test_diagram_is_drawn_from_the_spec(tmp_path, capsys):
@@ -141,7 +167,7 @@ def test_trace_check_names_the_first_violated_invariant(tmp_path, capsys):
     path = _trace(tmp_path, tamper=lambda loop: ev.ExecuteChunk(loop.model, loop.epoch, 999))
     assert main(["trace", "check", str(path), "--json"]) == 1
     report = json.loads(capsys.readouterr().out)
-    assert report["first_violation"]["invariant"] in {"halt_latched", "no_stale_output", "one_driver"}
+    assert report["first_violation"]["invariant"] in {"stop_holds", "no_stale_output", "one_driver"}
     assert report["conformance"]  # the spec would not have produced that command
     assert main(["trace", "check", str(path)]) == 1
     assert "violated" in capsys.readouterr().out

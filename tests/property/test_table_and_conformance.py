@@ -9,7 +9,17 @@ import pytest
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.checker import Explorer
-from vita_e.fsm.core import ChunkId, Core, EpochId, RetractionId, StreamId, TurnId, UttId
+from vita_e.fsm.core import (
+    ChunkId,
+    Core,
+    CoreState,
+    EpochId,
+    RetractionId,
+    SlotState,
+    StreamId,
+    TurnId,
+    UttId,
+)
 from vita_e.fsm.environment import EnvBounds, World
 from vita_e.fsm.machines import transition_table
 from vita_e.fsm.spec import load_spec
@@ -21,20 +31,20 @@ STATES = SPEC.model_states
 def _slot(name: str, state: str, active: bool, base: int) -> tuple:
     thinking = state == "thinking"
     acting = state == "acting"
-    return (name, state, "active" if active else "standby",
-            TurnId(base + 1) if thinking else None, UttId(base + 2) if thinking else None, 0, None,
-            EpochId(base + 3) if acting else None,
-            "pick up the can" if state in ("acting", "retracting") else None, 0 if acting else None)
+    return SlotState(name, state, "active" if active else "standby",
+                     TurnId(base + 1) if thinking else None, UttId(base + 2) if thinking else None, 0, None,
+                     EpochId(base + 3) if acting else None,
+                     "pick up the can" if state in ("acting", "retracting") else None, 0 if acting else None)
 
 
 def _snapshot(sa: str, sb: str, active: str, robot: str, halt: bool, estop: bool, speech: str | None):
     slots = {"I": _slot("I", sa, active == "I", 10), "II": _slot("II", sb, active == "II", 20)}
     ordered = (slots[active], slots["II" if active == "I" else "I"])
-    parsers = tuple((v[3], True, v[0]) for v in ordered if v[3] is not None)
+    outputs = tuple((v.turn, v.name, "") for v in ordered if v.turn is not None)
     stream = StreamId(40) if speech else None
     last = (EpochId(13), ChunkId(41)) if robot == "moving" and sa == "acting" else None
     retraction = RetractionId(42) if robot == "retracting" else None
-    return (ordered, (), (), (), parsers, stream, speech, robot, last, retraction, halt, estop)
+    return CoreState(ordered, (), (), (), outputs, stream, speech, robot, last, retraction, halt, estop)
 
 
 def _events(core: Core) -> list[ev.Event]:
