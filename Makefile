@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml | cksum | cut -d' ' -f1)
 
-.PHONY: setup run test verify lint bench models
+.PHONY: setup run test verify verify-deep lint bench models
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -27,8 +27,12 @@ test: $(STAMP)
 verify: $(STAMP)
 	$(BIN)/vita-e verify
 
+# Every focused world of the checker, each exhaustively (minutes; the test suite runs it too).
+verify-deep: $(STAMP)
+	$(BIN)/vita-e verify --deep
+
 lint: $(STAMP)
-	$(BIN)/ruff check vita_e tests benchmarks
+	$(BIN)/ruff check vita_e tests benchmarks tools
 
 # Regenerate the shipped checkpoints from scratch (demonstrations, data, both models).
 # Measured on the 2-core CPU: see docs/models.md.
@@ -45,3 +49,11 @@ models: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/core_events.py
 	$(BIN)/python benchmarks/verify_time.py
+
+# Implementation mutants: plant faults in vita_e/fsm/{core,machines,spec,events,atoms,monitors,
+# vocabulary}.py and run the verification suite against each (hours for all of them; narrow it:
+# make impl-mutants IMPL_MUTANTS_ARGS='--module core --sample 60 --seed 0 --resume').
+IMPL_MUTANTS_ARGS ?=
+.PHONY: impl-mutants
+impl-mutants: $(STAMP)
+	nice -n 10 $(BIN)/python tools/impl_mutants.py run $(IMPL_MUTANTS_ARGS)

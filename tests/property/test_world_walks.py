@@ -92,3 +92,27 @@ def test_walks_reach_what_the_product_world_is_for():
             world = world.after(event, commands, PRODUCT)
     assert seen >= {"late or second output", "wrong-turn output", "split output", "repeated e-stop",
                     "idle fault", "stale report", "task pick up the can", "task put the toy in the basket"}, seen
+
+
+def test_what_the_core_keeps_per_turn_stays_bounded_over_a_long_walk():
+    """The core keeps per-turn state (a streaming output's parser, a reply's text, a parsed
+    decision) only for turns that can still use it: at most a live turn and a reply to speak per
+    model. A streaming output whose rest never came used to be kept forever, so a long session
+    grew without bound and the streaming world was infinite."""
+    most = {"outputs": 0, "speech_text": 0, "decisions": 0}
+    for seed in range(25):
+        core, world = Core(SPEC), World()
+        rng = random.Random(seed)
+        for _ in range(400):
+            choices = list(world.enabled(core.view(), core.last_id + 1, PRODUCT))
+            others = [e for e in choices if not isinstance(e, ev.Tick)]
+            event = ev.Tick() if not others or rng.random() < 0.35 else rng.choice(others)
+            if isinstance(event, ev.Utterance):
+                core._ids += 1
+                event = ev.Utterance(UttId(core.last_id), event.text)
+            world = world.after(event, core.handle(event), PRODUCT)
+            snap = core.snapshot()
+            for name in most:
+                most[name] = max(most[name], len(getattr(snap, name)))
+    assert most["outputs"] > 0  # the walks stream outputs at all
+    assert all(n <= 4 for n in most.values()), most

@@ -344,8 +344,20 @@ class Core:
                 self._queue("fault", event.model, reason=event.reason)
         else:
             raise TypeError(f"not a core event: {event!r}")
+        self._drop_dead_outputs()
         out, self._out = self._out, []
         return out
+
+    def _drop_dead_outputs(self) -> None:
+        """A streaming output is kept while its turn is live or its reply is still to be spoken.
+        Once neither holds (the model went quiet after its decision, and the reply was preempted
+        or the model moved on), nothing will ever read the rest: keeping it would grow without
+        bound over a long session."""
+        if not self._outputs:
+            return
+        wanted = {t for s in self.slots.values() for t in (s.turn, s.speech_turn) if t is not None}
+        for turn in [t for t in self._outputs if t not in wanted]:
+            del self._outputs[turn]
 
     # ------------------------------------------------------------ observation --
     @property

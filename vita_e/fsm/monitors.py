@@ -217,6 +217,8 @@ class Monitor:
         self.t.turn_uid = {k: v for k, v in self.t.turn_uid.items() if kept(k)}
         self.t.turn_model = {k: v for k, v in self.t.turn_model.items() if kept(k)}
         self.t.said = {k: v for k, v in self.t.said.items() if kept(k)}
+        self.t.received = {k: v for k, v in self.t.received.items() if kept(k)}
+        self._parsers = {k: v for k, v in self._parsers.items() if k in self.t.received}
 
     # ------------------------------------------------------------ internals --
     def _moving(self) -> bool:

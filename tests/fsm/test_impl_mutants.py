@@ -1,0 +1,257 @@
+"""tools/impl_mutants.py, the implementation-mutant command: fast checks of the tool itself.
+
+The full run (every mutant against the whole suite) takes hours and is `make impl-mutants`;
+here: generation is deterministic, ids are unique and survive unrelated edits, every operator
+makes code that compiles, a known fault is KILLED by a small named part of the suite, and the
+equivalents file names real mutants with reasons.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+_spec = importlib.util.spec_from_file_location("impl_mutants", ROOT / "tools" / "impl_mutants.py")
+im = importlib.util.module_from_spec(_spec)
+sys.modules["impl_mutants"] = im  # dataclasses look their module up by name
+_spec.loader.exec_module(im)
+
+# Small named parts of the suite that catch the two known faults below (seconds, not minutes).
+DEADLINE_TESTS = ["tests/fsm/test_reference_traces.py", "-k", "hung_model"]
+TASK_TESTS = ["tests/fsm/test_reference_traces.py", "-k", "estop_input_stops"]
+BOTH = ["tests/fsm/test_reference_traces.py", "-k", "hung_model or estop_input_stops"]
+
+# Every construct an operator applies to, in one made-up module.
+SAMPLE = b'''
+import logging
+
+KINDS = ("a", "b", "c")
+CLASSES = (int, str)
+
+
+def f(x, items, flag=True):
+    """A docstring is never mutated."""
+    logging.getLogger("x").info("never mutated")
+    total = 0
+    total = len(items) + 1 - x
+    total += 2
+    if x == 1 and not flag:
+        total = min(total, 3)
+    while x < 2 or x is None:
+        x = max(x, 5)
+        break
+    for i in items:
+        if i in KINDS:
+            continue
+        del i
+    ok = any(i > 0 for i in items if i >= 1) if x <= 3 else all(items)
+    if isinstance(x, (int, str)):
+        f(x - 1, items)
+    if not ok:
+        return
+    if x != 4:
+        raise ValueError("not mutated: " + str(x))
+    return total
+
+
+def __repr__(self):
+    return 1 + 1
+'''
+
+
+def _core_mutants():
+    return im.generate(["core"])
+
+
+def _find(mutants, qualname, operator, predicate):
+    found = [m for m in mutants if m.qualname == qualname and m.operator == operator and predicate(m)]
+    assert len(found) == 1, (qualname, operator, [m.id for m in found])
+    return found[0]
+
+
+def test_generation_is_deterministic_and_ids_are_unique():
+    first, second = im.generate(), im.generate()
+    assert first == second
+    ids = [m.id for m in first]
+    assert len(ids) == len(set(ids))
+    assert {m.module for m in first} == set(im.MODULES)
+    for m in first:
+        assert m.id.startswith(f"{m.module}:{m.qualname}:{m.operator}:")
+
+
+def test_ids_do_not_change_when_an_unrelated_line_is_inserted_above_a_function():
+    source = im.read_module("core")
+    before = im.generate_from_source("core", source)
+    lines = source.decode().splitlines(keepends=True)
+    at = next(i for i, ln in enumerate(lines) if ln.startswith("class "))  # above the first class
+    inside = next(i for i, ln in enumerate(lines) if ln.strip().startswith("def _on_tick"))
+    edited = "".join(lines[:at] + ["UNRELATED = 12345  # an inserted line\n"] + lines[at:inside]
+                     + ["    def _unrelated(self) -> int:\n", "        return self._seq + 1\n"]
+                     + lines[inside:]).encode()
+    after = {m.id: m for m in im.generate_from_source("core", edited)}
+    for m in before:
+        assert m.id in after, m.id
+        shift = 1 if m.line <= inside else 3
+        assert after[m.id].line == m.line + shift, m.id
+        assert after[m.id].replacement == m.replacement
+    assert len(after) > len(before)  # the new lines have mutants of their own
+
+
+def test_every_operator_produces_code_that_compiles():
+    mutants = im.generate_from_source("sample", SAMPLE)
+    assert {m.operator for m in mutants} == set(im.OPERATORS)
+    for m in mutants:
+        assert im.compiles(m, SAMPLE) is None, (m.id, m.replacement)
+        assert m.apply(SAMPLE) != SAMPLE
+    # never mutated: docstrings, logging calls, raise statements and their messages, __repr__
+    assert not [m for m in mutants if m.qualname == "__repr__"]
+    assert not [m for m in mutants if "not mutated" in m.original or "logging" in m.original]
+    for short in im.MODULES:  # and every third mutant of the real modules (all of them: seconds)
+        source = im.read_module(short)
+        for m in im.generate_from_source(short, source)[::3]:
+            assert im.compiles(m, source) is None, (m.id, m.replacement)
+
+
+def test_skipped_constructs_and_descriptions():
+    mutants = _core_mutants()
+    assert all("\n" not in m.description for m in mutants)
+    assert not [m for m in mutants if m.qualname.endswith(("__repr__", "__str__"))]
+    # a dropped first binding of a local would only be a NameError: not generated
+    assert not [m for m in mutants if m.operator == "drop_stmt" and m.original.startswith("core, ctx =")]
+
+
+@pytest.fixture(scope="module")
+def subsets_pass_unmutated():
+    """The small subsets pass on the unmutated code (else a KILLED below would mean nothing)."""
+    runner = im.Runner(im.Plan(BOTH, verify=False, timeout=120))
+    try:
+        source = im.read_module("core")
+        fake = im.Mutant("core:<baseline>", "core", "<baseline>", "none", 0, "", 0, 0, "", "", im._sha(source))
+        baseline = runner.run_source(fake, source, runner._free[0])
+    finally:
+        runner.close()
+    assert baseline.status == "survived", f"the subset fails on the unmutated code: {baseline}"
+
+
+def _run_one(mutant, pytest_args):
+    runner = im.Runner(im.Plan(pytest_args, verify=False, timeout=120))
+    try:
+        return runner.run(mutant)
+    finally:
+        runner.close()
+
+
+def test_flipping_the_decision_deadline_comparison_is_killed(subsets_pass_unmutated):
+    m = _find(_core_mutants(), "Core._on_tick", "cmp_flip",
+              lambda m: "decision_deadline_ticks" in m.original and m.replacement.startswith("slot.age > "))
+    result = _run_one(m, DEADLINE_TESTS)
+    assert result.status == "killed", result
+    assert result.stage == "pytest" and result.killed_by.startswith("tests/fsm/test_reference_traces.py::")
+
+
+def test_dropping_the_task_reset_in_stop_action_is_killed(subsets_pass_unmutated):
+    m = _find(_core_mutants(), "_Slot.stop_action", "drop_stmt", lambda m: m.original == "self.instruction = None")
+    result = _run_one(m, TASK_TESTS)
+    assert result.status == "killed", result
+
+
+def test_the_equivalents_file_parses_and_names_only_generated_mutants():
+    assert im.EQUIVALENTS_PATH.exists()
+    equivalents = im.load_equivalents()
+    ids = {m.id for m in im.generate()}
+    for mid, reason in equivalents.items():
+        assert mid in ids, f"{im.EQUIVALENTS_PATH.name} names {mid}, which is no longer generated: remove it"
+        assert len(reason) > 20
+
+
+def test_bad_input_is_one_line_and_exit_code_2(capsys, tmp_path):
+    for argv in (["list", "--module", "nosuch"], ["run", "--module", "nosuch"],
+                 ["run", "--ids-file", str(tmp_path / "missing.txt"), "--skip-baseline"],
+                 ["run", "--only", "no-such-mutant-id", "--skip-baseline"]):
+        assert im.main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and err.startswith("impl_mutants: error: "), (argv, err)
+    with pytest.raises(SystemExit) as exc:  # argparse's own errors: one line too
+        im.main(["frobnicate"])
+    assert exc.value.code == 2 and capsys.readouterr().err.count("\n") == 1
+    bad = tmp_path / "equiv.yaml"
+    bad.write_text("core:x:drop_stmt:1: short\n")
+    assert im.main(["run", "--equivalents", str(bad), "--skip-baseline"]) == 2
+    assert "more than 20 characters" in capsys.readouterr().err
+
+
+def test_list_and_resume(capsys, tmp_path):
+    assert im.main(["list", "--module", "machines"]) == 0
+    out = capsys.readouterr()
+    rows = [ln.split("\t") for ln in out.out.splitlines()]
+    assert rows and all(r[0].startswith("machines:") and r[1].startswith("L") for r in rows)
+    assert "# machines:" in out.err
+    # --resume: a mutant already in the output file is not run again
+    m = im.generate(["machines"])[0]
+    done = im._result(m, "killed", stage="pytest", killed_by="tests/x.py::t", seconds=1.0)
+    out_file = tmp_path / "r.jsonl"
+    out_file.write_text(json.dumps(done.to_json()) + "\n")
+    assert im.main(["run", "--only", m.id, "--resume", "--skip-baseline", "--out", str(out_file)]) == 0
+    text = capsys.readouterr().out
+    assert "0 to run" in text and "100.0%" in text
+    assert len(out_file.read_text().splitlines()) == 1
+
+
+def test_the_fast_stage_leaves_out_the_slow_tests_and_this_file():
+    args = im.fast_stage_args()
+    files = [a for a in args if a.endswith(".py")]
+    assert "tests/fsm/test_impl_mutants.py" not in files
+    assert files[0] == "tests/fsm/test_reference_traces.py"
+    for node in im.SLOW_TESTS:
+        assert ["--deselect", node] == args[args.index(node) - 1:args.index(node) + 1]
+
+
+def test_the_guard_notices_when_the_original_module_is_imported():
+    m = _find(_core_mutants(), "_Slot.stop_action", "drop_stmt", lambda m: m.original == "self.instruction = None")
+    runner = im.Runner(im.Plan(TASK_TESTS, verify=False, timeout=120))
+    env_of = runner._env
+
+    def unsafe(*args):  # the checkout first on sys.path: the real core wins over the mutant
+        env = env_of(*args)
+        env.pop("PYTHONSAFEPATH")
+        return env
+
+    runner._env = unsafe
+    try:
+        result = runner.run(m)
+    finally:
+        runner.close()
+    assert result.status == "error" and "guard" in result.detail
+
+
+def test_the_baseline_durations_put_the_quickest_files_first():
+    report = """
+============================= slowest durations ==============================
+40.10s call     tests/fsm/test_verify_and_trace.py::test_default_spec_holds_exhaustively_with_json_contract
+2.00s call     tests/fsm/test_verify_and_trace.py::test_diagram_is_drawn_from_the_spec
+0.50s setup    tests/fsm/test_reference_traces.py::test_a_concurrency_answer_while_acting_motion_undisturbed
+0.20s call     tests/fsm/test_reference_traces.py::test_b_voice_interruption_cuts_speech_and_swaps_roles
+0.01s call     tests/fsm/test_control_language.py::test_x
+"""
+    seconds = im.file_seconds(report)
+    assert seconds == pytest.approx({"tests/fsm/test_verify_and_trace.py": 42.1,
+                                     "tests/fsm/test_reference_traces.py": 0.7,
+                                     "tests/fsm/test_control_language.py": 0.01})
+    files = [a for a in im.fast_stage_args(seconds=seconds) if a.endswith(".py")]
+    assert files[:2] == ["tests/fsm/test_control_language.py", "tests/fsm/test_reference_traces.py"]
+    assert files[-1] == "tests/fsm/test_verify_and_trace.py"  # unmeasured files run before the slowest
+
+
+def test_the_killing_test_is_named_even_with_spaces_in_its_id():
+    out = ("F\n=== short test summary info ===\n"
+           "FAILED tests/fsm/test_spec_errors.py::test_message[unknown destination] - AssertionError: x - y\n"
+           "!!!!!!!!!! stopping after 1 failures !!!!!!!!!!\n")
+    assert im._pytest_kill(out, 1) == ("tests/fsm/test_spec_errors.py::test_message[unknown destination]",
+                                      "AssertionError: x - y")
+    assert im._pytest_kill("ERROR tests/fsm/test_a.py - NameError: y\n", 2)[0] == \
+        "collection error in tests/fsm/test_a.py"
