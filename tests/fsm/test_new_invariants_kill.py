@@ -63,6 +63,27 @@ def test_decision_provenance_kills_a_task_started_with_a_stale_instruction(monke
     assert "decision_provenance" in _violated(SPEC, "base")
 
 
+def test_a_reset_that_restarts_the_previous_task_is_killed(monkeypatch):
+    """The e-stop reset resumes the task the e-stop interrupted (the slot keeps its instruction
+    through the stop, and releasing the latch starts it again): the robot moves after a reset
+    that nobody asked to move it. The issue measured that only one reference trace caught it."""
+    def keep_instruction(self):
+        if self.epoch is not None:
+            self.core._emit(core_module.ev.CancelActionLoop(self.name, self.epoch))
+        self.epoch = None
+        self.chunk_wait = None
+
+    def clear_and_resume(core, ctx):
+        core._estop_latched = False
+        active = core.slots[core.active()]
+        if active.instruction:
+            active.start_action()
+
+    monkeypatch.setattr(core_module._Slot, "stop_action", keep_instruction)
+    monkeypatch.setitem(core_module._GLOBAL_EFFECTS, "latch.clear_estop", clear_and_resume)
+    assert _violated(SPEC, "base") & {"decision_provenance", "stop_holds", "one_driver", "well_formed"}
+
+
 def test_deadline_not_early_kills_a_turn_age_off_by_one(monkeypatch):
     """A turn's age starts at 1 instead of 0: every decision deadline comes one tick early, for a
     model that does owe a decision (so no_spurious_fault and input_decided are content)."""
