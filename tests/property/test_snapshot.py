@@ -62,19 +62,20 @@ def test_a_core_restored_from_any_snapshot_does_what_the_original_does(seed, ste
     events = _walk(seed, steps)
     _, _, commands, _ = _replay(events)
     core = Core(SPEC)
+    reused = Core(SPEC)  # like the checker's: restored again and again, whatever it held before
     for k, event in enumerate(events):
         if isinstance(event, ev.Utterance):
             core._ids = max(core._ids, int(event.uid))
         core.handle(event)
         snap = core.snapshot()
         assert isinstance(snap, CoreState) and hash(snap) == hash(core.snapshot())
-        fresh = Core(SPEC)
-        fresh.restore(snap, core.last_id)
-        assert fresh.snapshot() == snap
-        for j, later in enumerate(events[k + 1:k + 1 + FOLLOW], k + 1):
-            if isinstance(later, ev.Utterance):
-                fresh._ids = max(fresh._ids, int(later.uid))
-            assert fresh.handle(later) == commands[j], (k, j, later)
+        for restored in (Core(SPEC), reused):
+            restored.restore(snap, core.last_id)
+            assert restored.snapshot() == snap
+            for j, later in enumerate(events[k + 1:k + 1 + FOLLOW], k + 1):
+                if isinstance(later, ev.Utterance):
+                    restored._ids = max(restored._ids, int(later.uid))
+                assert restored.handle(later) == commands[j], (k, j, later)
 
 
 @settings(max_examples=25, deadline=None)
@@ -83,6 +84,7 @@ def test_a_monitor_restored_from_any_snapshot_judges_like_the_original(seed, ste
     events = _walk(seed, steps)
     _, _, commands, verdicts = _replay(events)
     replay_core, monitor = Core(SPEC), Monitor(SPEC)
+    reused = Monitor(SPEC)  # restored again and again, like the checker's
     views = []
     for event in events:
         if isinstance(event, ev.Utterance):
@@ -92,12 +94,12 @@ def test_a_monitor_restored_from_any_snapshot_judges_like_the_original(seed, ste
     for k, (event, out) in enumerate(zip(events, commands, strict=True)):
         monitor.step(event, out, views[k])
         snap = monitor.snapshot()
-        fresh = Monitor(SPEC)
-        fresh.restore(snap)
-        assert fresh.snapshot() == snap
-        for j in range(k + 1, min(len(events), k + 1 + FOLLOW)):
-            got = [v.invariant for v in fresh.step(events[j], commands[j], views[j])]
-            assert got == verdicts[j], (k, j, events[j])
+        for restored in (Monitor(SPEC), reused):
+            restored.restore(snap)
+            assert restored.snapshot() == snap
+            for j in range(k + 1, min(len(events), k + 1 + FOLLOW)):
+                got = [v.invariant for v in restored.step(events[j], commands[j], views[j])]
+                assert got == verdicts[j], (k, j, events[j])
 
 
 def test_every_attribute_of_the_core_is_in_its_snapshot_or_declared_not_state():
