@@ -49,6 +49,12 @@ CASES = {
     "unknown atom": (
         lambda d: d["invariants"][0].__setitem__("holds", "pigs_fly"),
         ["invariants[0].holds", "pigs_fly", "unknown atom"]),
+    "formula that does not parse": (
+        lambda d: d["invariants"][0].__setitem__("holds", "one_active and ("),
+        ["invariants[0].holds", "one_active and (", "bad formula"]),
+    "formula beyond and/or/not": (
+        lambda d: d["invariants"][0].__setitem__("holds", "len(one_active) > 1"),
+        ["invariants[0].holds", "len(one_active) > 1", "only and/or/not"]),
     "unknown field": (
         lambda d: d["timing"].__setitem__("warp", 9),
         ["timing.warp", "Extra inputs are not permitted"]),
