@@ -166,7 +166,3 @@ swap_priorities:reply<->ignore: &commutes >-
 swap_priorities:ignore<->progress: *commutes
 swap_priorities:progress<->routing: *commutes
 swap_priorities:routing<->bookkeeping: *commutes
-weaken_stop:halt: >-
-  Stop categories 1 and 2 both decelerate the arm and then hold it; they differ only in whether
-  power is removed afterwards, which no invariant of the interaction spec constrains (the robot's
-  stopping table measures both). The spec chooses 1 for [HALT].
