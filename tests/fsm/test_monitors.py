@@ -546,3 +546,23 @@ def test_the_checker_reports_a_violation_of(inv_id):
     result = check(spec_from_data(mutant.data), SMALL, workers=1)
     assert result.complete
     assert result.invariants[inv_id] == "violated", result.invariants
+
+
+def test_an_always_invariant_is_judged_only_where_it_can_fail_and_everywhere_it_can():
+    """The monitor judges ``not (A and <command atom>)`` only at the commands that can make it
+    false (the checker runs it on every transition: judging everywhere costs time, judging too
+    little misses a violation); a formula that a state alone can falsify is judged everywhere."""
+    from vita_e.fsm.monitors import CMD_ATOMS, _plan
+
+    inv = next(i for i in SPEC.invariants if i.holds == "not (estop_latch and motion_commanded)")
+    restricted = _plan(inv)
+    assert restricted.classes is not None and not restricted.end_only
+    assert set(restricted.classes) == set(CMD_ATOMS["motion_commanded"][0])
+    def plan(holds: str):
+        return _plan(inv.model_copy(update={"holds": holds}))
+
+    # false whenever the latch is off and no motion is commanded / whenever the latch is on
+    assert plan("estop_latch or motion_commanded").classes is None
+    assert plan("not estop_latch or motion_commanded").classes is None
+    # true whatever the state unless motion is commanded: judged at motion commands only
+    assert plan("estop_latch or not motion_commanded").classes == restricted.classes
