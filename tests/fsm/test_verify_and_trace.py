@@ -20,13 +20,25 @@ DATA, _ = load_spec_data()
 
 
 def test_default_spec_holds_exhaustively_with_json_contract(capsys):
-    assert main(["verify", "--json"]) == 0
+    # a cap several times the base world's size: a state that grows without bound fails in a minute,
+    # not after hours at the default cap
+    assert main(["verify", "--json", "--max-states", "100000"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert set(result) == {"states", "transitions", "seconds", "invariants", "counterexample", "worlds"}
     assert set(result["worlds"]) == {"base"} and result["worlds"]["base"]["complete"]
     assert result["states"] > 10_000 and result["transitions"] > result["states"]
     assert result["invariants"] == {inv.id: "holds" for inv in SPEC.invariants}
     assert result["counterexample"] is None
+
+
+def test_an_exploration_cut_off_at_the_state_cap_is_no_proof(capsys):
+    assert main(["verify", "--max-states", "300"]) == 1
+    out = capsys.readouterr().out
+    assert "world base:" in out and "(INCOMPLETE)" in out
+    assert out.strip().splitlines()[-1].startswith("INCOMPLETE: base not explored whole")
+    assert main(["verify", "--max-states", "0"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--max-states" in err and "Traceback" not in err
 
 
 def _mutated(fn) -> dict:

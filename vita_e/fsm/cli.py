@@ -23,6 +23,9 @@ def register(sub: Any) -> None:
                    help="explore this world (repeatable; default: base). One of: " + ", ".join(_world_names()))
     p.add_argument("--deep", action="store_true",
                    help="explore every focused world and three arrivals a tick (what CI runs; minutes)")
+    p.add_argument("--max-states", type=int, default=2_000_000, metavar="N",
+                   help="give up a world past N states (default 2,000,000); a world not explored whole "
+                        "is no proof: the command then exits 1")
     p.set_defaults(func=_verify)
 
     p = sub.add_parser("diagram", help="write Mermaid and Graphviz DOT diagrams of the machines")
@@ -82,9 +85,11 @@ def _verify(args: argparse.Namespace) -> int:
 
     if args.mutants:
         return _verify_mutants(args)
+    if args.max_states < 1:
+        raise InputError(f"--max-states: must be >= 1, got {args.max_states}")
     data, source = load_spec_data(args.spec)
     spec = spec_from_data(data, source)
-    result = check_worlds(spec, _worlds(args))
+    result = check_worlds(spec, _worlds(args), max_states=args.max_states)
     if args.json:
         print(json.dumps(result.to_json()))
     else:
@@ -105,7 +110,11 @@ def _verify(args: argparse.Namespace) -> int:
             print("shortest counterexample (events):")
             for i, e in enumerate(result.counterexample, 1):
                 print(f"  {i:3d}. {json.dumps(e)}")
-    return 0 if result.ok else 1
+        if not result.complete:
+            unfinished = ", ".join(n for n, w in result.worlds.items() if not w["complete"])
+            print(f"INCOMPLETE: {unfinished} not explored whole (past --max-states {args.max_states}): "
+                  "no proof; a state that grows without bound (a leak) looks like this")
+    return 0 if result.ok and result.complete else 1
 
 
 def _verify_mutants(args: argparse.Namespace) -> int:
