@@ -131,8 +131,8 @@ def test_every_deep_world_also_holds():
     second and wrong-turn output; split output; same-tick utterances; three arrivals a tick),
     each exhaustively. Takes minutes."""
     worlds = {name: WORLDS[name] for name in DEEP_WORLDS if name not in DEFAULT_WORLDS}
-    result = check_worlds(SPEC, worlds)
-    assert result.complete
+    result = check_worlds(SPEC, worlds, max_states=400_000)  # about 4x the largest: a leak fails fast
+    assert result.complete, result.worlds
     assert result.ok, result.violated_detail
     base = check(SPEC).states
     assert all(w["states"] > base for w in result.worlds.values()), result.worlds  # each adds to the base
