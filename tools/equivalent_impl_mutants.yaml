@@ -5,3 +5,11 @@
 # Ids come from `python tools/impl_mutants.py list`; they hold no line numbers and follow the
 # code (an id disappears when the mutated code changes, and tests/fsm/test_impl_mutants.py then
 # asks for the entry to be removed). Prefer a new test or invariant over an entry here.
+
+# -- monitors: the order-free form of open obligations in a snapshot -------------------------
+monitors:_sorted_obligations:return_none:01053eca: >-
+  With no obligation open the snapshot holds None instead of (); every snapshot then uses the
+  same form, restore treats both as none open, so equality, hashing and verdicts are unchanged.
+monitors:_sorted_obligations:off_by_one:99742baf: >-
+  `len(open_) < 1` instead of `< 2`: a single open obligation is sorted instead of copied, and
+  sorting one item gives the same tuple.

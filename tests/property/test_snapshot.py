@@ -121,3 +121,21 @@ def test_the_snapshot_keeps_ages_as_they_are():
     thinking.age = 3
     thinking.state = "idle"  # even where the age should not matter, the snapshot says what it is
     assert any(s.age == 3 for s in core.snapshot().slots)
+
+
+def test_a_monitor_snapshot_does_not_depend_on_the_order_its_obligations_opened():
+    """Two runs that owe the same responses are one state to the checker, whichever obligation
+    opened first (else it explores the same state twice, or more)."""
+    inv = next(i for i in SPEC.invariants if i.kind == "bounded_response")
+    snaps = []
+    for keys in ((7, 3, 5), (5, 7, 3), (3, 5, 7)):
+        monitor = Monitor(SPEC)
+        monitor.obligations = {inv.id: {k: 0 for k in keys}}
+        snaps.append(monitor.snapshot())
+    assert snaps[0] == snaps[1] == snaps[2]
+    two = []
+    for keys in ((7, 3), (3, 7)):
+        monitor = Monitor(SPEC)
+        monitor.obligations = {inv.id: {k: 1 for k in keys}}
+        two.append(monitor.snapshot())
+    assert two[0] == two[1]
