@@ -13,3 +13,10 @@ monitors:_sorted_obligations:return_none:01053eca: >-
 monitors:_sorted_obligations:off_by_one:99742baf: >-
   `len(open_) < 1` instead of `< 2`: a single open obligation is sorted instead of copied, and
   sorting one item gives the same tuple.
+
+# -- core: guards that can never decide --------------------------------------------------------
+core:Core._forget_turn:swap_func:a9e2e50b: >-
+  `all` instead of `any` in "unless its speech is still due": a slot whose speech_turn is set
+  never has that turn's text waiting (_try_speak pops the text the moment both are known, and
+  every path that sets either calls it), so the guard is never what keeps a text; with `all`
+  the same texts are dropped, and none of them would ever be read.
