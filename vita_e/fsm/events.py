@@ -256,8 +256,6 @@ Command = (StartInference | CancelInference | StartActionLoop | RequestChunk | C
            | ExecuteChunk | Halt | Retract | Speak | StopSpeech | Decided | Applied | Dropped
            | FaultRecorded)
 
-MOTION_COMMANDS = (ExecuteChunk, Retract, StartActionLoop, RequestChunk)
-
 _EVENT_TYPES = {c.kind: c for c in (Utterance, ModelOutput, SpeechFinished, ChunkReady, ChunkExecuted,
                                      TaskComplete, RetractionDone, Tick, EStop, EStopReset, Fault)}
 _COMMAND_TYPES = {c.kind: c for c in (StartInference, CancelInference, StartActionLoop, RequestChunk,
