@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Any
 
 from vita_e.fsm import events as ev
-from vita_e.fsm.core import Core
+from vita_e.fsm.core import Core, UttId
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 
@@ -109,3 +109,19 @@ class ScriptedRun:
         self.send(ev.ChunkReady(loop.model, loop.epoch, request.index))
         self.tick()
         return self.last(ev.ExecuteChunk)
+
+
+def world_event(core: Any, world: Any, rng: Any, bounds: Any, ticks_bias: float | None = None) -> Any:
+    """One of the checker's world's enabled events for ``core``: uniform among them, or a tick with
+    probability ``ticks_bias`` and otherwise one of the rest. An utterance gets the next id, as
+    the checker hands ids out."""
+    choices = list(world.enabled(core.view(), core.last_id + 1, bounds))
+    if ticks_bias is None:
+        event = rng.choice(choices)
+    else:
+        others = [e for e in choices if not isinstance(e, ev.Tick)]
+        event = ev.Tick() if not others or rng.random() < ticks_bias else rng.choice(others)
+    if isinstance(event, ev.Utterance):
+        core._ids += 1
+        event = ev.Utterance(UttId(core.last_id), event.text)
+    return event

@@ -7,9 +7,11 @@ import json
 import random
 import typing
 
+from helpers import world_event
+
 from vita_e.fsm import events as ev
 from vita_e.fsm.checker import Explorer
-from vita_e.fsm.core import Core, UttId
+from vita_e.fsm.core import Core
 from vita_e.fsm.environment import WORLDS, World
 from vita_e.fsm.spec import load_spec
 
@@ -28,10 +30,7 @@ def test_every_event_and_command_kind_round_trips_through_json():
         rng = random.Random(seed)
         core, world = Core(SPEC), World()
         for _ in range(150):
-            event = rng.choice(list(world.enabled(core.view(), core.last_id + 1, BOUNDS)))
-            if isinstance(event, ev.Utterance):
-                core._ids += 1
-                event = ev.Utterance(UttId(core.last_id), event.text)
+            event = world_event(core, world, rng, BOUNDS)
             out = core.handle(event)
             events.setdefault(event.kind, event)
             for c in out:

@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import random
 
+from helpers import world_event
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.checker import Explorer
-from vita_e.fsm.core import CORE_NOT_STATE, Core, CoreState, SlotState, UttId
+from vita_e.fsm.core import CORE_NOT_STATE, Core, CoreState, SlotState
 from vita_e.fsm.environment import WORLDS, World
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import load_spec
@@ -33,11 +34,7 @@ def _walk(seed: int, steps: int) -> list[ev.Event]:
     rng = random.Random(seed)
     core, world, events = Core(SPEC), World(), []
     for _ in range(steps):
-        choices = list(world.enabled(core.view(), core.last_id + 1, BOUNDS))
-        event = rng.choice(choices)
-        if isinstance(event, ev.Utterance):
-            event = ev.Utterance(UttId(core.last_id + 1), event.text)
-            core._ids += 1  # the uid is an id like the others (as the checker hands them out)
+        event = world_event(core, world, rng, BOUNDS)
         commands = core.handle(event)
         world = world.after(event, commands, BOUNDS)
         events.append(event)

@@ -13,12 +13,13 @@ from __future__ import annotations
 import random
 from dataclasses import replace
 
+from helpers import world_event
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.checker import Explorer
-from vita_e.fsm.core import Core, UttId
+from vita_e.fsm.core import Core
 from vita_e.fsm.environment import WORLDS, World
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import load_spec
@@ -28,24 +29,13 @@ SPEC = load_spec()
 PRODUCT = Explorer(SPEC, replace(WORLDS["product"], reduce_order=False, alternate_tasks=False)).bounds
 
 
-def next_event(core: Core, world: World, rng: random.Random, ticks_bias: float) -> ev.Event:
-    """One of the world's enabled events (a tick with ``ticks_bias``); an utterance gets the next id."""
-    choices = list(world.enabled(core.view(), core.last_id + 1, PRODUCT))
-    others = [e for e in choices if not isinstance(e, ev.Tick)]
-    event = ev.Tick() if not others or rng.random() < ticks_bias else rng.choice(others)
-    if isinstance(event, ev.Utterance):
-        core._ids += 1  # the uid is an id like the others, as the checker hands them out
-        event = ev.Utterance(UttId(core.last_id), event.text)
-    return event
-
-
 def walk(seed: int, steps: int, ticks_bias: float) -> tuple[list[ev.Event], list]:
     """A walk: at each step the world's enabled events, one picked (a tick with ``ticks_bias``)."""
     rng = random.Random(seed)
     core, monitor, world = Core(SPEC), Monitor(SPEC), World()
     events, violations = [], []
     for _ in range(steps):
-        event = next_event(core, world, rng, ticks_bias)
+        event = world_event(core, world, rng, PRODUCT, ticks_bias)
         commands = core.handle(event)
         violations += monitor.step(event, commands, core.view())
         world = world.after(event, commands, PRODUCT)
@@ -70,7 +60,7 @@ def test_walks_reach_what_the_product_world_is_for():
         core, world = Core(SPEC), World()
         rng = random.Random(seed)
         for _ in range(200):
-            event = next_event(core, world, rng, 0.35)
+            event = world_event(core, world, rng, PRODUCT, 0.35)
             view = core.view()
             if isinstance(event, ev.ModelOutput):
                 live = core._outputs.get(event.turn)
@@ -105,7 +95,7 @@ def test_what_the_core_keeps_per_turn_stays_bounded_over_a_long_walk():
         core, world = Core(SPEC), World()
         rng = random.Random(seed)
         for _ in range(400):
-            event = next_event(core, world, rng, 0.35)
+            event = world_event(core, world, rng, PRODUCT, 0.35)
             world = world.after(event, core.handle(event), PRODUCT)
             snap = core.snapshot()
             for name in most:
