@@ -54,11 +54,15 @@ def _world_names() -> list[str]:
 def _bounds(args: argparse.Namespace) -> Any:
     from vita_e.fsm.environment import EnvBounds
 
-    if args.events_per_tick is None:
+    if _events_per_tick(args) is None:
         return None  # the checker's defaults, derived from the spec
-    if args.events_per_tick < 1:
-        raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
     return EnvBounds(events_per_tick=args.events_per_tick)
+
+
+def _events_per_tick(args: argparse.Namespace) -> int | None:
+    if args.events_per_tick is not None and args.events_per_tick < 1:
+        raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
+    return args.events_per_tick
 
 
 def _worlds(args: argparse.Namespace) -> dict[str, Any]:
@@ -67,8 +71,7 @@ def _worlds(args: argparse.Namespace) -> dict[str, Any]:
 
     from vita_e.fsm.environment import DEEP_WORLDS, DEFAULT_WORLDS, WORLDS
 
-    if args.events_per_tick is not None and args.events_per_tick < 1:
-        raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
+    _events_per_tick(args)
     names = args.world or (DEEP_WORLDS if args.deep else DEFAULT_WORLDS)
     for name in names:
         if name not in _world_names():
