@@ -10,10 +10,17 @@ from typing import Any
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import Core, UttId
+from vita_e.fsm.environment import EnvBounds
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 
 SPEC = load_spec()
+
+# A small checker world (a few thousand states, about a second): one arrival a tick, none of the
+# world's optional behaviours. The real spec holds in it.
+SMALL_WORLD = EnvBounds(events_per_tick=1, faults=False, late_outputs=1, split_outputs=False,
+                        late_turn_outputs=False, wrong_turn=False, stale_reports=False, alternate_tasks=False,
+                        repeated_estops=False, idle_faults=False)
 
 
 class ScriptedRun:

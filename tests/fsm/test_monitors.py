@@ -19,16 +19,14 @@ from __future__ import annotations
 
 import ast
 import copy
-import dataclasses
 from collections.abc import Callable
 from typing import Any
 
 import pytest
-from helpers import ScriptedRun
+from helpers import SMALL_WORLD, ScriptedRun
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.checker import check
-from vita_e.fsm.environment import EnvBounds
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.mutants import generate
 from vita_e.fsm.spec import load_spec, load_spec_data, spec_from_data
@@ -519,11 +517,7 @@ def test_the_monitor_names_a_violation_of(inv_id):
 
 # -- leads-to: the checker, on small mutants ------------------------------------------
 # Small bounds keep each exploration to a few thousand states; the real spec holds under them.
-# (The world's optional behaviours are switched off where this version of EnvBounds has them.)
-_SMALL = {"events_per_tick": 1, "faults": False, "late_outputs": 1, "split_outputs": False,
-          "late_turn_outputs": False, "wrong_turn": False, "stale_reports": False, "alternate_tasks": False,
-          "repeated_estops": False, "idle_faults": False}
-SMALL = EnvBounds(**{k: v for k, v in _SMALL.items() if k in {f.name for f in dataclasses.fields(EnvBounds)}})
+SMALL = SMALL_WORLD
 LEADS_TO_MUTANTS = {
     # the e-stop can never be released: no [ACT] can move the robot again
     "can_act_again": "drop_reaction:estop_release",

@@ -12,6 +12,7 @@ Leads-to invariants are checked on the explored graph by backward reachability.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import gc
@@ -20,6 +21,7 @@ import multiprocessing
 import os
 import re
 import time
+import traceback
 from array import array
 from collections import deque
 from dataclasses import dataclass, field
@@ -133,14 +135,19 @@ class Explorer:
         """
         text = text if text is not None else repr(state)
         swapped = state[0].slots[0].name == "II"  # the Active model is named I in the key
-        parts = _ID_RE.split(text)  # literal, tag, value, literal, tag, value, ..., literal
-        tags, values = parts[1::3], parts[2::3]
-        by_tag: dict[str, set[int]] = {}
-        for tag, value in zip(tags, values, strict=True):
-            by_tag.setdefault(tag, set()).add(int(value))
-        table = {(tag, v): i for tag, vs in by_tag.items() for i, v in enumerate(sorted(vs), 1)}
-        ranks = array("H", [table[(t, int(v))] for t, v in zip(tags, values, strict=True)])
-        literal = "#".join(parts[0::3])
+        found = _ID_RE.findall(text)  # every id, in order of appearance, as (tag, digits)
+        by_tag: dict[str, list[tuple[int, str]]] = {}
+        for tag, digits in set(found):
+            by_tag.setdefault(tag, []).append((int(digits), digits))
+        table: dict[tuple[str, int], int] = {}
+        rank_of: dict[tuple[str, str], int] = {}  # the same, keyed by the digits as they print
+        for tag, values in by_tag.items():
+            values.sort()
+            for i, (value, digits) in enumerate(values, 1):
+                table[(tag, value)] = rank_of[(tag, digits)] = i
+        ranks = array("H", [rank_of[pair] for pair in found])
+        tags = [tag for tag, _ in found]
+        literal = _ID_RE.sub("#", text)
         if swapped:
             literal = literal.replace("'II'", "\x01").replace("'I'", "'II'").replace("\x01", "'I'")
         tasks = None
@@ -215,27 +222,12 @@ def _canonical_event(event: Any, canon: Canonical) -> Any:
     return cls(**{name: conv(getattr(event, name), name) for name in _field_names(cls)})
 
 
-_WORKER: dict[str, Any] = {}
-
-
-def _init_worker(spec_data: dict[str, Any], bounds: EnvBounds) -> None:
-    import gc
-
-    from vita_e.fsm.spec import spec_from_data
-
-    gc.disable()  # short-lived batches of small tuples: collection only costs time here
-    _WORKER["explorer"] = Explorer(spec_from_data(spec_data), bounds)
-    _WORKER["shipped"] = set()  # keys whose state this worker has already sent to the main process
-
-
-def _expand_batch(batch: list[tuple[tuple[Any, ...], Canonical]], explorer: Explorer | None = None,
-                  atoms: tuple[str, ...] = (), ship_light: bool = False) -> list[Any]:
-    """Expand states: for each, the leads-to atoms it satisfies and its successors."""
-    explorer = explorer or _WORKER["explorer"]
+def _expand_batch(batch: list[tuple[tuple[Any, ...], Canonical]], explorer: Explorer,
+                  atoms: tuple[str, ...] = ()) -> list[tuple[tuple[str, ...], list[Any]]]:
+    """Expand states: for each, the leads-to atoms it satisfies and its successors, as
+    (canonical event, next state or None, its Canonical or None, violations or None)."""
     out = []
     for state, canon in batch:
-        if not canon.table and canon.max_raw:  # shipped without its table: recompute it here
-            canon = explorer.canonical(state)
         hits = tuple(a for a in atoms if _is_target(explorer, state, a, explorer.spec))
         succ = []
         for event, nxt, info in explorer.successors(state, canon.max_raw):
@@ -243,17 +235,114 @@ def _expand_batch(batch: list[tuple[tuple[Any, ...], Canonical]], explorer: Expl
             if nxt is None:
                 succ.append((cev, None, None, [(v.invariant, v.detail) for v in info]))
             else:
-                nc = explorer.canonical(nxt, info)
-                if ship_light:
-                    nc = Canonical(nc.key, {}, nc.swapped, nc.max_id, nc.max_raw, nc.tasks)
-                    shipped = _WORKER["shipped"]
-                    if nc.key in shipped:
-                        nxt = ()  # the main process has this state already
-                    else:
-                        shipped.add(nc.key)
-                succ.append((cev, nxt, nc, None))
+                succ.append((cev, nxt, explorer.canonical(nxt, info), None))
         out.append((hits, succ))
     return out
+
+
+def _worker_loop(conn: Any, spec: Spec, bounds: EnvBounds, atoms: tuple[str, ...]) -> None:
+    """A child of :func:`check`: expands the states it is sent, level after level.
+
+    The states a level produces stay here (``store``): the main process answers with the keys
+    of those it wants expanded next, and only a state handed over from elsewhere travels whole.
+    Pickling every state there and back cost more than a third of the exploration."""
+    gc.disable()  # short-lived batches of small tuples: collection only costs time here
+    explorer = Explorer(spec, bounds)
+    store: dict[bytes, tuple[tuple[Any, ...], Canonical]] = {}
+    while (message := conn.recv()) is not None:
+        what, batch = message
+        try:
+            if what == "give":  # hand these over whole, to be expanded elsewhere
+                conn.send(("ok", [store[key] for key in batch]))
+                continue
+            items = [store[key] if whole is None else whole for key, whole in batch]
+            store = {}
+            out = []
+            for hits, succ in _expand_batch(items, explorer, atoms):
+                light = []
+                for cev, nxt, nc, violations in succ:
+                    if nxt is not None:
+                        store.setdefault(nc.key, (nxt, nc))
+                    light.append((cev, nc.key if nc is not None else None, violations))
+                out.append((hits, light))
+            conn.send(("ok", out))
+        except Exception:  # the core or a monitor raised: the main process raises it, with this trace
+            conn.send(("error", traceback.format_exc()))
+            return
+
+
+def _answer(conn: Any) -> Any:
+    status, value = conn.recv()
+    if status == "error":
+        raise RuntimeError(f"a checker worker failed:\n{value}")
+    return value
+
+
+class _Workers:
+    """Child processes that expand a level between them, each keeping what it produced."""
+
+    def __init__(self, n: int, spec: Spec, bounds: EnvBounds, atoms: tuple[str, ...]) -> None:
+        gc.freeze()  # keep the parent's objects out of the children's collections
+        ctx = multiprocessing.get_context("fork")  # the children inherit the spec as it is: nothing is pickled
+        self.conns, self.procs = [], []
+        for _ in range(n):
+            mine, theirs = ctx.Pipe()
+            proc = ctx.Process(target=_worker_loop, args=(theirs, spec, bounds, atoms),
+                               daemon=True)
+            proc.start()
+            theirs.close()
+            self.conns.append(mine)
+            self.procs.append(proc)
+
+    def expand(self, frontier: list[tuple[bytes, int, Any]]) -> list[tuple[tuple[str, ...], list[Any]]]:
+        """``frontier``: (key, owner, whole state or None) in BFS order; owner -1 is this process
+        (the state is given whole). Returns each one's expansion, in the same order, as
+        (hits, [(canonical event, successor key or None, violations or None)], the worker that
+        now holds the successors)."""
+        n = len(self.conns)
+        share: list[list[int]] = [[] for _ in range(n)]
+        spare: list[int] = []
+        for i, (_, owner, _) in enumerate(frontier):
+            (share[owner] if owner >= 0 else spare).append(i)
+        for i in spare:  # whole states go where the load is lightest
+            min(share, key=len).append(i)
+        for conn, mine in zip(self.conns, share, strict=True):
+            conn.send(("expand", [(frontier[i][0], frontier[i][2]) for i in mine]))
+        out: list[Any] = [None] * len(frontier)
+        for owner, (conn, mine) in enumerate(zip(self.conns, share, strict=True)):
+            for i, (hits, succ) in zip(mine, _answer(conn), strict=True):
+                out[i] = (hits, succ, owner)
+        return out
+
+    def balance(self, frontier: list[tuple[bytes, int, Any]]) -> list[tuple[bytes, int, Any]]:
+        """Move states from the busiest worker until no worker holds much more than its share.
+
+        Who holds a state is who produced it, and a lopsided start stays lopsided: the level
+        takes as long as its busiest worker. Moving a state costs pickling it twice."""
+        held: dict[int, list[int]] = {w: [] for w in range(len(self.conns))}
+        for i, (_, owner, _) in enumerate(frontier):
+            if owner >= 0:
+                held[owner].append(i)
+        fair = len(frontier) / len(self.conns)
+        frontier = list(frontier)
+        for owner, mine in held.items():
+            excess = int(len(mine) - fair)
+            if excess <= max(8, fair // 20):
+                continue
+            moved = mine[-excess:]
+            self.conns[owner].send(("give", [frontier[i][0] for i in moved]))
+            for i, whole in zip(moved, _answer(self.conns[owner]), strict=True):
+                frontier[i] = (frontier[i][0], -1, whole)
+        return frontier
+
+    def close(self) -> None:
+        for conn in self.conns:
+            with contextlib.suppress(BrokenPipeError, OSError):  # a worker that died is gone already
+                conn.send(None)
+        for proc in self.procs:
+            proc.join(timeout=5)
+            if proc.is_alive():
+                proc.terminate()
 
 
 def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_000,
@@ -273,56 +362,57 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     leads = [inv for inv in spec.invariants if inv.kind == "leads_to"]
     atoms = tuple(dict.fromkeys(a for inv in leads for a in (inv.target, inv.source)
                                 if a not in (None, "any")))
-    frontier: list[tuple[tuple[Any, ...], Canonical]] = [(init, init_c)]
+    # (key, the worker holding the state or -1, the whole (state, Canonical) if this process has it)
+    frontier: list[tuple[bytes, int, tuple[tuple[Any, ...], Canonical] | None]] = [(init_c.key, -1, (init, init_c))]
     transitions = 0
     first: dict[str, tuple[list[Any], str]] = {}
     complete = True
     workers = workers if workers is not None else min(2, os.cpu_count() or 1)
-    pool = None
+    pool: _Workers | None = None
+    collecting = gc.isenabled()
+    gc.disable()  # the graph is acyclic tuples and bytes: the collector would only rescan it, level after level
     try:
         while frontier:
             if len(parent) > max_states or (time_limit and time.perf_counter() - start > time_limit):
                 complete = False
                 break
-            if workers > 1 and len(frontier) >= 64:
-                if pool is None:
-                    gc.freeze()  # keep the parent's objects out of the children's collections
-                    ctx = multiprocessing.get_context("fork")
-                    pool = ctx.Pool(workers, _init_worker, (spec.model_dump(mode="python"), bounds))
-                size = max(1, -(-len(frontier) // (workers * 2)))
-                chunks = [frontier[i:i + size] for i in range(0, len(frontier), size)]
-                expanded = [r for part in pool.imap(functools.partial(_expand_batch, atoms=atoms,
-                                                                       ship_light=True), chunks)
-                            for r in part]
-            else:
-                expanded = _expand_batch(frontier, explorer, atoms)
-            nxt_frontier: list[tuple[tuple[Any, ...], Canonical]] = []
+            if pool is None and workers > 1 and len(frontier) >= 64:
+                pool = _Workers(workers, spec, bounds, atoms)
+            if pool is not None:
+                expanded = pool.expand(pool.balance(frontier))
+            else:  # this process holds every state of the level
+                wholes = [whole for _, _, whole in frontier]
+                expanded = [(hits, [(cev, nc.key if nc else None, violations, (nxt, nc) if nc else None)
+                                    for cev, nxt, nc, violations in succ], -1)
+                            for hits, succ in _expand_batch(wholes, explorer, atoms)]  # type: ignore[arg-type]
+            nxt_frontier: list[tuple[bytes, int, tuple[tuple[Any, ...], Canonical] | None]] = []
             stop = False
-            for (_, canon), (hits, succ) in zip(frontier, expanded, strict=True):
+            for (key, _, _), (hits, succ, owner) in zip(frontier, expanded, strict=True):
                 for atom in hits:
-                    targets.setdefault(atom, set()).add(canon.key)
+                    targets.setdefault(atom, set()).add(key)
                 keys: list[tuple[bytes, str]] = []
-                for cev, nxt, nc, violations in succ:
+                for cev, nkey, violations, *whole in succ:
                     transitions += 1
-                    if nxt is None:
+                    if nkey is None:
                         for inv_id, detail in violations:
                             if inv_id not in first:
-                                first[inv_id] = (_path(parent, canon.key) + [cev], detail)
+                                first[inv_id] = (_path(parent, key) + [cev], detail)
                         stop = stop or stop_at_first
                         continue
-                    keys.append((nc.key, cev.kind))
-                    if nc.key not in parent:
-                        assert nxt, "a worker withheld a state the main process never saw"
-                        parent[nc.key] = (canon.key, cev)
-                        nxt_frontier.append((nxt, nc))
-                edges[canon.key] = keys
+                    keys.append((nkey, cev.kind))
+                    if nkey not in parent:
+                        parent[nkey] = (key, cev)
+                        nxt_frontier.append((nkey, owner, whole[0] if whole else None))
+                edges[key] = keys
             if stop:
                 complete = False
                 break
             frontier = nxt_frontier
     finally:
         if pool is not None:
-            pool.terminate()
+            pool.close()
+        if collecting:
+            gc.enable()
 
     # leads-to: every explored state must reach a target state
     for inv in leads:

@@ -125,6 +125,7 @@ class Monitor:
         self._plans_at: dict[type, list[_Always]] = {}  # command class -> plans to evaluate at it
         self._bounded = [inv for inv in spec.invariants if inv.kind == "bounded_response"]
         self.leads_to = [inv for inv in spec.invariants if inv.kind == "leads_to"]
+        self._none_open: tuple[tuple[Any, ...], ...] = ((),) * len(self._bounded)
         self._rest_judged = [inv.id for inv in self._bounded if inv.response == "robot_at_rest_unpowered"]
         self.t = Tracked()
         # open obligations of bounded-response invariants: id -> {key: ticks waited}; absent = none
@@ -189,7 +190,9 @@ class Monitor:
     def snapshot(self) -> MonitorState:
         """Everything the monitor has learnt, every field of :class:`Tracked` (frozen), and its
         open obligations. No order in it depends on a model's name or an id's value."""
-        obligations = tuple(_sorted_obligations(self.obligations.get(inv.id)) for inv in self._bounded)
+        open_ = self.obligations
+        obligations = (tuple(_sorted_obligations(open_[inv.id]) if inv.id in open_ else ()
+                             for inv in self._bounded) if open_ else self._none_open)
         return MonitorState(*_freeze_tracked(self.t), obligations)
 
     def restore(self, snap: MonitorState) -> None:
@@ -408,15 +411,20 @@ class Monitor:
 def _freezer(annotation: str) -> tuple[type | None, Callable[[Any], Any] | None]:
     """How a Tracked field is frozen into the snapshot (and thawed back): containers become
     tuples sorted by id, never by model name, so a mirrored state freezes alike."""
+    # (a container of fewer than two items needs no sorting: most are, and the checker freezes
+    # every state it reaches)
     if annotation.startswith("dict[str"):  # model -> id or count: by value
-        return dict, lambda d: tuple(sorted(d.items(), key=operator.itemgetter(1)))
+        return dict, lambda d: tuple(sorted(d.items(), key=_SECOND) if len(d) > 1 else d.items())
     if annotation.startswith("dict"):  # id -> anything: by id
-        return dict, lambda d: tuple(sorted(d.items()))
+        return dict, lambda d: tuple(sorted(d.items()) if len(d) > 1 else d.items())
     if annotation.startswith("set[tuple[str"):  # (model, id): by id
-        return set, lambda x: tuple(sorted(x, key=operator.itemgetter(1)))
+        return set, lambda x: tuple(sorted(x, key=_SECOND) if len(x) > 1 else x)
     if annotation.startswith("set"):
-        return set, lambda x: tuple(sorted(x))
+        return set, lambda x: tuple(sorted(x) if len(x) > 1 else x)
     return None, None
+
+
+_SECOND = operator.itemgetter(1)
 
 
 _FREEZERS = {f.name: _freezer(str(f.type)) for f in dataclasses.fields(Tracked)}
@@ -430,17 +438,21 @@ class MonitorState(NamedTuple("_MonitorState", [(f, Any) for f in (*_TRACKED_FIE
     __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
 
 
+_FROZEN = tuple((name, freeze) for name, (_, freeze) in _FREEZERS.items())
+_THAWED = tuple((i, name, kind) for i, (name, (kind, _)) in enumerate(_FREEZERS.items()) if kind is not None)
+
+
 def _freeze_tracked(t: Tracked) -> list[Any]:
-    out = []
-    for name, (_, freeze) in _FREEZERS.items():
-        value = getattr(t, name)
-        out.append(freeze(value) if freeze is not None else value)
-    return out
+    values = vars(t)
+    return [freeze(values[name]) if freeze is not None else values[name] for name, freeze in _FROZEN]
 
 
 def _thaw_tracked(values: Any) -> Tracked:
-    return Tracked(*(kind(v) if kind is not None else v
-                     for (kind, _), v in zip(_FREEZERS.values(), values, strict=False)))
+    t = Tracked(*values[:len(_FROZEN)])  # the immutable fields as they are
+    fields = vars(t)
+    for i, name, kind in _THAWED:  # the containers as fresh mutable copies
+        fields[name] = kind(values[i])
+    return t
 
 
 def _sorted_obligations(open_: dict[Any, int] | None) -> tuple[tuple[Any, int], ...]:
