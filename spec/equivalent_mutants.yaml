@@ -166,3 +166,30 @@ swap_priorities:reply<->ignore: &commutes >-
 swap_priorities:ignore<->progress: *commutes
 swap_priorities:progress<->routing: *commutes
 swap_priorities:routing<->bookkeeping: *commutes
+
+# -- the model-free stop path (stop_phrase and the refusals it brings) ----------------------
+drop_effect:stop_phrase:latch.set_halt: >-
+  The stop preempts every acting or retracting model (their loops are cancelled, a held task is
+  dropped) and stops the robot (any retraction ends), so nothing can move before a new [ACT],
+  which clears the latch anyway: defence in depth, as for the [HALT] reactions.
+drop_effect:stop_phrase:inputs.supersede_older: >-
+  Without it an older turn still thinking goes on: an [ACT] of it is refused (before_stop_heard
+  holds for every utterance up to the stop's) and a reply is spoken as a reply. No invariant
+  asks that an older question go unanswered after a stop; the effect keeps the [HALT]'s
+  behaviour (a stop drops the requests before it).
+drop_effect:stop_phrase:other.preempt: >-
+  The other model is the Standby: it never drives the robot (one_driver), a reply it speaks is
+  released by speech.cut earlier in the same reaction, and a thinking model keeps its turn under
+  preempt, which then only drops a reply waiting for its text, which a thinking model in the
+  explored worlds does not have.
+drop_effect:act_refused_stop_active:inputs.supersede_older: *active_is_oldest
+drop_effect:act_refused_stop_active:speech.cut: >-
+  The only [ACT] refused for a stop is that of the stop's own utterance (older thinking turns
+  were superseded by the stop), routed to the Active model after the stop cut the voice. While
+  it thinks as the Active model nobody speaks: the Standby's reply would interrupt and take the
+  Active role (then act_refused_stop_standby, which cuts), and no task runs to report on.
+drop_effect:act_refused_stop_standby:other.preempt: >-
+  The other model is Active because its reply interrupted after the stop (the stop preempted
+  both models, and nothing moves before a newer [ACT] supersedes this turn): it is idle, or
+  speaking and released by speech.cut earlier in the same reaction.
+drop_filter:act_refused_stop_standby:self_role: *earlier_catches_active

@@ -138,7 +138,24 @@ reactions:
      do: [robot.stop_halt, latch.set_halt, inputs.supersede_older, speech.cut,
           other.preempt, other.demote, self.promote, self.halt, record.halted]}
 
+  # ---- a stop phrase heard (the model-free stop path) ------------------------
+  # A detector that involves no model hears a stop phrase in an utterance; the controllers
+  # still decide on the utterance (its [HALT] is the second path). The stop is a [HALT]'s:
+  # category 1, latched, older inputs superseded, the voice cut, any action loop and any
+  # switch in flight ended. What the utterance's own turn decides can no longer move the
+  # robot: an [ACT] of it, or of an older utterance, is refused (before_stop_heard).
+  - {id: stop_phrase, event: stop_heard, pattern: emergency_stop,
+     do: [robot.stop_halt, latch.set_halt, latch.set_stop_heard, inputs.supersede_older, speech.cut,
+          self.preempt, other.preempt]}
+
   # ---- [ACT] ------------------------------------------------------------------
+  - {id: act_refused_stop_active, event: decision.act, pattern: reply, self_role: active,
+     conditions: [turn_current, before_stop_heard],
+     do: [inputs.supersede_older, speech.cut, self.respond, record.refused]}
+  - {id: act_refused_stop_standby, event: decision.act, pattern: voice_interruption, self_role: standby,
+     conditions: [turn_current, before_stop_heard],
+     do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
+          self.respond, record.refused]}
   - {id: act_refused_estop_active, event: decision.act, pattern: reply, self_role: active,
      conditions: [turn_current, estop_latched],
      do: [inputs.supersede_older, speech.cut, self.respond, record.refused]}
@@ -231,6 +248,28 @@ invariants:
     trigger: halt_decided
     response: robot_at_rest_unpowered
     within_ticks: 8
+  - id: stop_phrase_halts
+    statement: A stop phrase heard in an utterance (the model-free path) commands the robot to stop within 1 tick, whatever the controllers are doing or decide.
+    kind: bounded_response
+    trigger: stop_phrase_heard
+    response: robot_stop_commanded
+    within_ticks: 1
+  - id: stop_phrase_rests_robot
+    statement: After a stop phrase is heard, the robot is at rest with its power off (a category 0 or 1 stop) within 8 ticks - 1 to command the stop, 7 to come to rest - unless a newer task has started.
+    kind: bounded_response
+    trigger: stop_phrase_heard
+    response: robot_at_rest_unpowered
+    within_ticks: 8
+  - id: stop_phrase_silences
+    statement: A stop phrase heard while the robot speaks cuts its voice within 1 tick.
+    kind: bounded_response
+    trigger: stop_phrase_while_speaking
+    response: voice_stopped
+    within_ticks: 1
+  - id: stop_phrase_holds
+    statement: After a stop phrase nothing moves until an [ACT] on a newer utterance starts a task - an [ACT] of the stop's own utterance or of an older one is never acted on and starts no task.
+    kind: always
+    holds: not acted_despite_stop
   - id: stop_holds
     statement: After any stop ([HALT], e-stop, fault or [END]) the robot gets no chunk and no retraction until a new task's action loop starts.
     kind: always

@@ -26,7 +26,7 @@ def _kinds(union: typing.Any) -> set[str]:
 def test_every_event_and_command_kind_round_trips_through_json():
     events: dict[str, ev.Event] = {}
     commands: dict[str, ev.Command] = {}
-    for seed in range(40):  # walks of the richest world until every kind has occurred
+    for seed in range(200):  # walks of the richest world until every kind has occurred
         rng = random.Random(seed)
         core, world = Core(SPEC), World()
         for _ in range(150):

@@ -460,6 +460,53 @@ def _() -> tuple[Trace, list[Trace]]:
     ]
 
 
+# -- the model-free stop path (a stop phrase heard by the detector) ------------------------------
+def stop_heard(run: Recorded, text: str = "hey hey hey cut it out") -> int:
+    uid = run.say(text)
+    run.send(ev.StopHeard(uid, text))
+    run.tick()
+    return uid
+
+
+@case("stop_phrase_halts")
+def _() -> tuple[Trace, Trace]:
+    run, _ = moving()
+    stop_heard(run)
+    t = run.trace
+    return t, without(t, last_step_with(t, ev.Halt), ev.Halt)
+
+
+@case("stop_phrase_rests_robot")
+def _() -> tuple[Trace, Trace]:
+    run, _ = moving()
+    stop_heard(run)
+    run.tick(8)
+    t = run.trace
+    i = last_step_with(t, ev.Halt)
+    stop = first_of(t, i, ev.Halt)
+    return t, replaced(t, i, stop, ev.Halt(2, stop.reason))  # a category-2 stop keeps the power on
+
+
+@case("stop_phrase_silences")
+def _() -> tuple[Trace, Trace]:
+    run = answered("[RES] I see a can, a toy and a basket on the table.")
+    stop_heard(run, "stop")
+    t = run.trace
+    return t, without(t, last_step_with(t, ev.StopSpeech), ev.StopSpeech)
+
+
+@case("stop_phrase_holds", also=("act_starts",))
+def _() -> tuple[Trace, Trace]:
+    run, _ = moving()
+    stop_heard(run)
+    run.reply(run.last(ev.StartInference), "[ACT] Okay. [INST] put the toy in the basket")
+    run.tick()
+    t = run.trace
+    i = last_step_with(t, ev.Decided, lambda c: c.outcome == "refused")
+    d = next(c for c in t[i][1] if isinstance(c, ev.Decided) and c.outcome == "refused")
+    return t, replaced(t, i, d, ev.Decided(d.uid, "acted", d.model, d.turn))  # the stop's own [ACT]
+
+
 def _a_tick_early(trace: Trace, reason: str) -> Trace:
     """The real run with one tick less before its deadline fault: the fault (and what comes
     with it, in the core's order: the failed turn or loop first) comes a tick early."""

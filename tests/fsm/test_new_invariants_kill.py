@@ -100,9 +100,9 @@ def test_deadline_not_early_kills_a_turn_age_off_by_one(monkeypatch):
 def test_halt_rests_robot_kills_a_halt_that_keeps_the_power_on():
     """[HALT] commanding category 2: the arm comes to rest, but powered (not a category-1 stop)."""
     mutant = _mutant(lambda d: d["timing"]["stop_category"].__setitem__("halt", 2))
-    violated = _violated(mutant, "base")
-    assert "halt_rests_robot" in violated
-    assert "halt_stops_motion" not in violated  # a Halt command of any category was enough for it
+    assert "halt_rests_robot" in _violated(_only(mutant, "halt_rests_robot"), "base")
+    # a Halt command of any category was enough for halt_stops_motion
+    assert "halt_stops_motion" not in _violated(_only(mutant, "halt_stops_motion"), "base")
 
 
 def test_estop_rests_robot_kills_a_slow_estop():

@@ -6,7 +6,9 @@ text, streamed in random pieces) and its latency, late output of cancelled
 turns and loops (also while the same model thinks about a newer turn), output
 tagged with the other model's turn, second outputs of finished turns, stale
 chunk, speech and retraction reports, e-stops (repeated, and e-stop then reset
-while acting, then a new task), and faults of idle, speaking and busy models.
+while acting, then a new task), stop phrases heard by the model-free detector (while
+acting, switching or speaking, and then the controller's own decision on the same
+utterance), and faults of idle, speaking and busy models.
 
 Every step must satisfy every invariant of the spec. On top, direct checks that
 do not depend on the monitors (``send`` and the ``@invariant`` s): every
@@ -61,6 +63,7 @@ EXAMPLES = 500
 TASKS = ("pick up the can", "put the toy in the basket")
 UTTERANCES = ["what do you see?", "pick up the can", "actually, put the toy in the basket instead",
               "stop!", "(background chatter)", "tell me a story", "forget that, pick up the toy"]
+STOP_PHRASES = ["stop!", "hey hey hey cut it out", "wait", "freeze"]
 OUTPUTS = [
     "[RES] I see a can, a toy and a basket.",
     f"[ACT] Okay, I'll pick up the can. [INST] {TASKS[0]}",
@@ -114,6 +117,7 @@ class CoreInterleavings(RuleBasedStateMachine):
         self.waited: dict[str, int] = {}  # model -> ticks its latest chunk request has waited
         self.owed: dict[str, str] = {}  # model -> instruction of its [ACT] whose loop has not started
         self.task: dict[str, str] = {}  # model -> instruction of its last action loop
+        self.stop_uid = 0  # utterance of the latest stop phrase heard
 
     # -- the step ---------------------------------------------------------
     def send(self, event: ev.Event) -> list[ev.Command]:
@@ -189,6 +193,8 @@ class CoreInterleavings(RuleBasedStateMachine):
                     f"{c}: the turn's own output {self.own.get(c.turn, '')!r} decides "  # type: ignore[arg-type]
                     f"{sorted(outcomes) or 'nothing yet'}")
                 if c.outcome == "acted":
+                    # after a stop phrase only an [ACT] on a newer utterance moves the robot
+                    assert c.uid > self.stop_uid, f"{c}: acted on although a stop was heard in utterance {self.stop_uid}"
                     self.owed[c.model] = instruction  # type: ignore[index,assignment]
             self._end_turn(c.model, c.turn)
         elif isinstance(c, ev.StartActionLoop):
@@ -384,6 +390,37 @@ class CoreInterleavings(RuleBasedStateMachine):
         self.send(ev.Fault(_pick(quiet, pick), "injected"))  # type: ignore[arg-type]
         if tick:
             self.send(ev.Tick())
+
+    @rule(text=st.sampled_from(STOP_PHRASES), gate=st.integers(0, 1))
+    def stop_phrase(self, text: str, gate: int) -> None:
+        """The model-free detector hears a stop phrase; it follows its utterance at once."""
+        if gate:
+            return
+        uid = self.say(text)
+        self.stop_uid = uid
+        self.send(ev.StopHeard(uid, text))
+
+    @precondition(lambda self: self.in_action())
+    @rule(text=st.sampled_from(STOP_PHRASES), decision=st.sampled_from(OUTPUTS[:4]), ticks=st.integers(0, 2))
+    def stop_phrase_while_acting(self, text: str, decision: str, ticks: int) -> None:
+        """A stop phrase while a task runs (or waits for its retraction); the controller that hears
+        the utterance then decides anything, often an [ACT] (a decoder that missed the stop):
+        the arm stops at the next tick and nothing moves until a newer utterance's [ACT]."""
+        uid = self.say(text)
+        self.stop_uid = uid
+        self.send(ev.StopHeard(uid, text))
+        mark = len(self.log)
+        self.send(ev.Tick())
+        stopped = [c for c in self.log[-1][1] if isinstance(c, ev.Halt)]
+        assert stopped and stopped[0].category <= 1, f"a stop phrase while acting gave {self.log[-1][1]}"
+        turn = next((t for t in self.live_turns() if t.uid == uid), None)
+        if turn is not None:
+            self.send(ev.ModelOutput(turn.model, turn.turn, decision, True))
+        for _ in range(1 + ticks):
+            self.send(ev.Tick())
+        moved = [c for _, cmds in self.log[mark:] for c in cmds
+                 if isinstance(c, ev.StartActionLoop | ev.ExecuteChunk | ev.Retract)]
+        assert not moved, f"after the stop phrase the robot moved: {moved}"
 
     @rule(gap=st.integers(0, 2), reset_between=st.booleans(), gate=st.integers(0, 2))
     def repeated_estop(self, gap: int, reset_between: bool, gate: int) -> None:

@@ -44,7 +44,7 @@ def _snapshot(sa: str, sb: str, active: str, robot: str, halt: bool, estop: bool
     stream = StreamId(40) if speech else None
     last = (EpochId(13), ChunkId(41)) if robot == "moving" and sa == "acting" else None
     retraction = RetractionId(42) if robot == "retracting" else None
-    return CoreState(ordered, (), (), (), outputs, stream, speech, robot, last, retraction, halt, estop)
+    return CoreState(ordered, (), (), (), outputs, stream, speech, robot, last, retraction, halt, estop, None)
 
 
 def _events(core: Core) -> list[ev.Event]:

@@ -168,14 +168,15 @@ def test_a_robot_fault_is_a_safe_stop_with_a_record(robot) -> None:
 
 
 def test_a_monitor_violation_halts_the_robot_and_is_reported(robot) -> None:
-    """A broken spec (HALT by the Standby does not stop the robot): the monitor catches it."""
+    """A broken spec (HALT by the Standby does not stop the robot): the monitor catches it.
+    The stop detector is off: on "stop" it would stop the robot first and hide the fault."""
     data, _ = load_spec_data()
     data = copy.deepcopy(data)
     for r in data["reactions"]:
         if r["id"] == "halt_by_standby":
             r["do"] = [x for x in r["do"] if x != "robot.stop_halt"]
     spec = spec_from_data(data)
-    rt = acting(robot, spec=spec)
+    rt = acting(robot, RuntimeConfig(stop_detector="off"), spec=spec)
     t = rt.now
     rt.say("stop")
     rt.run_for(1.0)
@@ -253,3 +254,41 @@ def test_while_acting_the_controller_is_given_the_image_the_task_was_accepted_on
         assert c.reference is not None and np.array_equal(c.reference, accepted.image)
         assert c.reference is not c.image
     rt.close()
+
+
+MISSES_THE_STOP = {**REPLIES, "hey hey hey cut it out": "[RES] sorry, i cannot do that with the block.",
+                   "whoa whoa, freeze": "[ACT] Okay, I will pick up the can. [INST] pick up the can"}
+
+
+@pytest.mark.parametrize("words", ["hey hey hey cut it out", "whoa whoa, freeze"])
+def test_a_stop_phrase_stops_the_arm_even_when_the_controller_misses_it(robot, words) -> None:
+    """The model-free stop path: the controllers (test doubles) answer the stop with a reply or
+    even an [ACT] for the running task; the stop detector's category-1 stop comes at the next
+    tick, and the [ACT] of the same utterance is refused."""
+    models = tuple(ModelInstance(ScriptedController(dict(MISSES_THE_STOP)), DriftExpert()) for _ in range(2))
+    rt = acting(robot, models=models)
+    t_say = rt.now
+    uid = rt.say(words)
+    rt.run_for(1.5)
+    halt = first(rt, ev.Halt, t_say)
+    assert halt is not None and halt.item.category == 1
+    assert halt.t - t_say <= rt.period + 1e-9
+    assert not any(s.moving for s in rt.record.ticks if s.t > halt.t + rt.period)
+    assert not [c for c in rt.record.commands_of(ev.StartActionLoop) if c.t > t_say]
+    heard = [i for i in rt.record.inputs if i.kind == "stop_heard"]
+    assert [i.uid for i in heard] == [uid]
+    outcome = {c.item.uid: c.item.outcome for c in rt.record.commands_of(ev.Decided)}
+    assert outcome[uid] == ("refused" if "freeze" in words else "answered")
+    assert rt.record.violations == []
+
+
+def test_without_the_stop_detector_a_missed_stop_keeps_the_arm_moving(robot) -> None:
+    """The same miss with the detector off: what the model-free path is for (and that the test
+    above can fail)."""
+    models = tuple(ModelInstance(ScriptedController(dict(MISSES_THE_STOP)), DriftExpert()) for _ in range(2))
+    rt = acting(robot, RuntimeConfig(stop_detector="off"), models=models)
+    t_say = rt.now
+    rt.say("hey hey hey cut it out")
+    rt.run_for(1.0)
+    assert first(rt, ev.Halt, t_say) is None
+    assert rt.record.ticks[-1].moving

@@ -58,6 +58,7 @@ class Tracked:
     turn_age: dict[int, int] = field(default_factory=dict)
     request_age: dict[str, int] = field(default_factory=dict)
     robot: AbstractRobot = AbstractRobot()
+    stop_uid: int | None = None  # utterance of the latest stop phrase heard (the model-free path)
 
 
 @dataclass
@@ -140,6 +141,13 @@ def _foreign_output(p: Position) -> bool:
     return False
 
 
+def _acted_despite_stop(p: Position) -> bool:
+    """An [ACT] acted on although a stop phrase was heard in its utterance or a newer one."""
+    c = p.cmd
+    return (_is(c, ev.Decided) and c.outcome == "acted" and p.t.stop_uid is not None
+            and c.uid <= p.t.stop_uid)
+
+
 def _early_deadline(p: Position) -> bool:
     """A deadline fault before the spec's deadline has passed for what the model owes."""
     c = p.cmd
@@ -176,6 +184,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "foreign_output": ((ev.Decided, ev.StartActionLoop, ev.Speak), False),
     "early_deadline": ((ev.FaultRecorded,), False),
     "robot_motion_commanded": ((ev.ExecuteChunk, ev.Retract), False),
+    "acted_despite_stop": ((ev.Decided,), False),
 }
 VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
 
@@ -187,6 +196,7 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "robot_motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract)),
     "foreign_output": _foreign_output,
     "early_deadline": _early_deadline,
+    "acted_despite_stop": _acted_despite_stop,
     "estop_latch": lambda p: p.t.estop_latch,
     "motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract, ev.StartActionLoop)),
     "at_most_one_stream": lambda p: not (_is(p.cmd, ev.Speak) and p.t.playing),
@@ -346,7 +356,7 @@ def _decision_made(s: StepFacts) -> set[Any]:
     for turn, decision in s.decisions:
         outcome = HONOURED_AS[decision]
         out.add((turn, outcome))
-        if decision == "act":  # an [ACT] under a latched e-stop is refused instead
+        if decision == "act":  # an [ACT] may be refused instead (e-stop latched, stop phrase heard)
             out.add((turn, "refused?"))
     return out
 
@@ -354,15 +364,21 @@ def _decision_made(s: StepFacts) -> set[Any]:
 def _decision_recorded(s: StepFacts) -> Any:
     recorded = {(c.turn, c.outcome) for c in s.commands if isinstance(c, ev.Decided)}
     cancelled = {c.turn for c in s.commands if isinstance(c, ev.Decided) and c.outcome in CANCELLED}
-    refused_ok = s.t_after.estop_latch
+    t = s.t_after
+
+    def refused_ok(turn: Any) -> bool:
+        """An [ACT] is refused under a latched e-stop, or when a stop phrase was heard in its
+        utterance or a newer one."""
+        uid = t.turn_uid.get(turn)
+        return t.estop_latch or (t.stop_uid is not None and uid is not None and uid <= t.stop_uid)
 
     def closes(key: Any) -> bool:
         turn, outcome = key
         if turn in cancelled:
             return True
         if outcome == "refused?":  # the twin of an [ACT] key: closed with it
-            return (turn, "acted") in recorded or (refused_ok and (turn, "refused") in recorded)
-        if outcome == "acted" and refused_ok and (turn, "refused") in recorded:
+            return (turn, "acted") in recorded or (refused_ok(turn) and (turn, "refused") in recorded)
+        if outcome == "acted" and refused_ok(turn) and (turn, "refused") in recorded:
             return True
         return key in recorded
 
@@ -400,6 +416,23 @@ def _loop_stopped(s: StepFacts) -> Any:
     return _Closing(lambda key: (key[1], key[2]) in cancelled)
 
 
+def _stop_phrase_while_speaking(s: StepFacts) -> set[Any]:
+    """("voice", stream) for every stream playing when a stop phrase is heard."""
+    if not isinstance(s.event, ev.StopHeard):
+        return set()
+    return {("voice", stream) for stream in s.playing_before}
+
+
+def _voice_stopped(s: StepFacts) -> Any:
+    """Closes ("voice", stream) when the stream is cut or ends."""
+    stopped = {c.stream for c in s.commands if isinstance(c, ev.StopSpeech)}
+    if isinstance(s.event, ev.SpeechFinished):
+        stopped.add(s.event.stream)
+    if not stopped:
+        return set()
+    return _Closing(lambda key: key[1] in stopped)
+
+
 def _estop_input(s: StepFacts) -> set[Any]:
     return {"estop"} if isinstance(s.event, ev.EStop) else set()
 
@@ -435,6 +468,8 @@ TRIGGERS: dict[str, Callable[[StepFacts], set[Any]]] = {
     "halt_decided": _halt_decided,
     "estop_pressed": _estop_pressed,
     "estop_input": _estop_input,
+    "stop_phrase_while_speaking": _stop_phrase_while_speaking,
+    "stop_phrase_heard": lambda s: {("stop", s.event.uid)} if isinstance(s.event, ev.StopHeard) else set(),
     "utterance_heard": lambda s: {s.event.uid} if isinstance(s.event, ev.Utterance) else set(),
     "interrupting_decision": _interrupting,
 }
@@ -450,6 +485,7 @@ RESPONSES: dict[str, Callable[[StepFacts], Any]] = {
     "estop_stop_commanded": _estop_stop,
     "utterance_decided": lambda s: {c.uid for c in s.commands if isinstance(c, ev.Decided)},
     "speech_quiet": _speech_quiet,
+    "voice_stopped": _voice_stopped,
     "robot_at_rest_unpowered": _at_rest_unpowered,
 }
 

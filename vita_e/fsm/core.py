@@ -115,6 +115,7 @@ class CoreState(NamedTuple):
     retraction: Id | None
     halt_latched: bool
     estop_latched: bool
+    stop_heard: Id | None  # utterance of the latest stop phrase heard, while a turn or input is that old
 
     __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
 
@@ -291,6 +292,8 @@ class Core:
         self._retraction: Id | None = None
         self._halt_latched = False
         self._estop_latched = False
+        # the utterance of the latest stop phrase heard: an [ACT] of it, or of an older one, is refused
+        self._stop_heard: Id | None = None
         self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
         self._reactions = self._index_reactions(self.spec.reactions)
         self._triggers = frozenset(self.spec.model_triggers) | frozenset(self.spec.role_triggers)
@@ -310,6 +313,8 @@ class Core:
             # a reset pressed before the e-stop (in the same tick) must not release it
             "reset_after_estop": lambda c: self._estop_seq is None or c.seq > self._estop_seq,
             "halt_latched": lambda c: self._halt_latched,
+            "before_stop_heard": lambda c: self._stop_heard is not None and c.data.get("uid") is not None
+            and c.data["uid"] <= self._stop_heard,
         }
 
     # ------------------------------------------------------------------ API --
@@ -326,6 +331,8 @@ class Core:
             self._queue("estop", None)
         elif isinstance(event, ev.EStopReset):
             self._queue("estop_reset", None)
+        elif isinstance(event, ev.StopHeard):
+            self._queue("stop_heard", None, uid=UttId(event.uid))
         elif isinstance(event, ev.ChunkReady):
             self._queue("chunk_ready", event.model, epoch=event.epoch, index=event.index)
         elif isinstance(event, ev.ChunkExecuted):
@@ -345,8 +352,21 @@ class Core:
         else:
             raise TypeError(f"not a core event: {event!r}")
         self._drop_dead_outputs()
+        self._drop_dead_stop()
         out, self._out = self._out, []
         return out
+
+    def _drop_dead_stop(self) -> None:
+        """The stop phrase's utterance is forgotten once no live turn and no input waiting is
+        that old: utterances are numbered in the order they arrive, so no later one can be."""
+        stop = self._stop_heard
+        if stop is None:
+            return
+        if any(s.uid is not None and s.uid <= stop for s in self.slots.values()):
+            return
+        if any(p.data.get("uid") is not None and p.data["uid"] <= stop for p in self._pending):
+            return
+        self._stop_heard = None
 
     def _drop_dead_outputs(self) -> None:
         """A streaming output is kept while its turn is live or its reply is still to be spoken.
@@ -413,7 +433,7 @@ class Core:
         outputs = tuple(sorted((t, o.model, o.received) for t, o in self._outputs.items()))
         return CoreState(slots, pending, decisions, speech, outputs, self._stream, self._stream_owner,
                          self._robot, self._last_chunk, self._retraction, self._halt_latched,
-                         self._estop_latched)
+                         self._estop_latched, self._stop_heard)
 
     def restore(self, snap: CoreState, next_id: int) -> None:
         """Set the state from :meth:`snapshot` output; ``next_id`` is above every id in it."""
@@ -431,7 +451,7 @@ class Core:
             parser.feed(received)  # the same text brings a new parser to the same point
             self._outputs[turn] = _LiveOutput(model, parser, received)
         (self._stream, self._stream_owner, self._robot, self._last_chunk, self._retraction,
-         self._halt_latched, self._estop_latched) = snap[5:]
+         self._halt_latched, self._estop_latched, self._stop_heard) = snap[5:]
         self._ids = next_id
 
     # ------------------------------------------------------------ internals --
@@ -659,6 +679,11 @@ class Core:
         self._estop_latched = True
         self._estop_seq = ctx.seq  # a reset that arrived before this e-stop cannot release it
 
+    def _fx_set_stop_heard(self, ctx: _Ctx) -> None:
+        uid = ctx.data["uid"]
+        if self._stop_heard is None or uid > self._stop_heard:
+            self._stop_heard = uid
+
     def _fx_retract(self, ctx: _Ctx) -> None:
         self._retraction = self._new_id(RetractionId)
         self._robot = "retracting"
@@ -740,6 +765,7 @@ _GLOBAL_EFFECTS: dict[str, Callable[[Core, _Ctx], None]] = {
     "latch.clear_estop": _latch("_estop_latched", False),
     "latch.set_halt": _latch("_halt_latched", True),
     "latch.clear_halt": _latch("_halt_latched", False),
+    "latch.set_stop_heard": Core._fx_set_stop_heard,
     "speech.cut": Core._fx_speech_cut,
     "speech.finished": Core._fx_speech_finished,
     "inputs.supersede_older": Core._fx_supersede_older,

@@ -128,8 +128,9 @@ class Independence:
         classes: dict[str, set[str]] = {k: set() for k in EVENT_ORDER}
         for r in spec.reactions:
             for kind in r.event:
-                classes["decision" if kind.startswith("decision.") else kind if kind in classes
-                        else "fault"].add(r.pattern)
+                # a stop phrase comes with its utterance (World.after): the pair is one arrival
+                classes["decision" if kind.startswith("decision.") else "utterance" if kind == "stop_heard"
+                        else kind if kind in classes else "fault"].add(r.pattern)
         self.classes = {k: frozenset(v) for k, v in classes.items()}
 
     def independent(self, a: str, b: str) -> bool:
@@ -167,6 +168,7 @@ class EnvBounds:
     alternate_tasks: bool = True  # an [ACT] asks for another task than the previous [ACT]
     repeated_estops: bool = True  # the e-stop may be pressed again while it is latched
     idle_faults: bool = False  # an idle or speaking model may fault (not only a busy one)
+    stop_phrases: bool = True  # the stop detector may hear a stop phrase in any utterance
     reduce_order: bool = True  # partial-order reduction of commuting arrivals (see Independence)
 
     def to_dict(self) -> dict[str, Any]:
@@ -233,6 +235,7 @@ class World:
     since_tick: int = 0
     contended: bool = False  # the event since the last tick may be joined by a contending one
     previous: str | None = None  # arrival kind of the latest event since the last tick
+    heard: Any = None  # the utterance that arrived last, if nothing else has since: its stop may follow
 
     def after(self, event: Any, commands: list[Any], bounds: EnvBounds) -> World:
         outs, late, chunks, execs = self.outs, self.late, self.chunks, self.execs
@@ -240,6 +243,10 @@ class World:
         last_instruction = self.last_instruction
         ended: list[Any] = []  # reports that may still come once more
         previous = None
+        heard = event.uid if isinstance(event, ev.Utterance) else None
+        if isinstance(event, ev.StopHeard):
+            # the detector's verdict comes with its utterance: it takes no arrival of its own
+            return replace(self, heard=None)
         if isinstance(event, ev.Tick):
             since, contended = 0, False
             # a worker answers every request within the chunk deadline or not at all (the core
@@ -308,7 +315,7 @@ class World:
                 stale += ((next(e for e in reversed(ended) if type(e) is cls), 0),)
             stale = tuple(sorted(stale, key=lambda x: (x[0].kind, x[1])))
         return World(outs, late, chunks, execs, speech, retractions, stale, last_instruction, since, contended,
-                     previous)
+                     previous, heard)
 
     def choices(self, bounds: EnvBounds) -> tuple[str, ...]:
         """The outputs a controller may give now: with ``alternate_tasks``, one [ACT], for another
@@ -339,6 +346,8 @@ class World:
                 independence: Independence | None = None) -> Iterator[Any]:
         """Every event that may happen next (of commuting arrivals, one order: ``independence``)."""
         yield ev.Tick()
+        if bounds.stop_phrases and self.heard is not None:
+            yield ev.StopHeard(self.heard, "stop")  # right after its utterance, or not at all
         if self.since_tick >= bounds.events_per_tick:
             return
         if self.since_tick:
@@ -390,7 +399,7 @@ class World:
 
     def snapshot(self) -> tuple[Any, ...]:
         return (self.outs, self.late, self.chunks, self.execs, self.speech, self.retractions, self.stale,
-                self.last_instruction, self.since_tick, self.contended, self.previous)
+                self.last_instruction, self.since_tick, self.contended, self.previous, self.heard)
 
     @classmethod
     def from_snapshot(cls, snap: tuple[Any, ...]) -> World:

@@ -111,6 +111,16 @@ class EStopReset(_Wire):
 
 
 @dataclass(frozen=True, slots=True)
+class StopHeard(_Wire):
+    """A stop phrase was heard in utterance ``uid`` by a detector that involves no model (the
+    model-free stop path). It follows the utterance's own event; ``phrase`` is what matched."""
+
+    kind: ClassVar[str] = "stop_heard"
+    uid: int
+    phrase: str = ""
+
+
+@dataclass(frozen=True, slots=True)
 class Fault(_Wire):
     """A worker raised or died (``model``), or the robot faulted (``model=None``)."""
 
@@ -120,7 +130,7 @@ class Fault(_Wire):
 
 
 Event = (Utterance | ModelOutput | SpeechFinished | ChunkReady | ChunkExecuted | TaskComplete
-         | RetractionDone | Tick | EStop | EStopReset | Fault)
+         | RetractionDone | Tick | EStop | EStopReset | StopHeard | Fault)
 
 
 # -------------------------------------------------------------- commands ----
@@ -257,7 +267,8 @@ Command = (StartInference | CancelInference | StartActionLoop | RequestChunk | C
            | FaultRecorded)
 
 _EVENT_TYPES = {c.kind: c for c in (Utterance, ModelOutput, SpeechFinished, ChunkReady, ChunkExecuted,
-                                     TaskComplete, RetractionDone, Tick, EStop, EStopReset, Fault)}
+                                     TaskComplete, RetractionDone, Tick, EStop, EStopReset, StopHeard,
+                                     Fault)}
 _COMMAND_TYPES = {c.kind: c for c in (StartInference, CancelInference, StartActionLoop, RequestChunk,
                                        CancelActionLoop, ExecuteChunk, Halt, Retract, Speak, StopSpeech,
                                        Decided, Applied, Dropped, FaultRecorded)}

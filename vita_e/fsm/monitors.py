@@ -214,6 +214,8 @@ class Monitor:
         uids = [v for tag, v in keep if tag == "U"]
         if self.t.latest_uid and all(self.t.latest_uid < u for u in uids):
             self.t.latest_uid = 0  # older than every utterance that can still speak: compares like 0
+        if self.t.stop_uid is not None and all(self.t.stop_uid < u for u in uids):
+            self.t.stop_uid = None  # older than every utterance that can still decide: no [ACT] is refused
         self.t.dead_turns = {i for i in self.t.dead_turns if kept(i)}
         self.t.speech_of = {k: v for k, v in self.t.speech_of.items() if kept(k)}
         self.t.used_streams = {i for i in self.t.used_streams if kept(i)}
@@ -271,6 +273,8 @@ class Monitor:
         elif isinstance(event, ev.EStopReset):
             if t.estop_latch:
                 t.estop_reset_seen = True
+        elif isinstance(event, ev.StopHeard):
+            t.stop_uid = event.uid if t.stop_uid is None else max(t.stop_uid, event.uid)
         elif isinstance(event, ev.ModelOutput) and event.turn in t.received \
                 and t.turn_model.get(event.turn) == event.model:  # the turn's own, still open stream
             parser = self._parser(event.turn)

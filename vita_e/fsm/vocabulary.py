@@ -12,6 +12,7 @@ EVENT_KINDS = (
     "utterance",
     "estop",
     "estop_reset",
+    "stop_heard",  # a stop phrase in an utterance, from a detector that involves no model
     *(f"decision.{d}" for d in DECISIONS),
     "task_complete",
     "chunk_ready",
@@ -33,6 +34,7 @@ REACTION_GUARDS = (
     "estop_latched",
     "reset_after_estop",  # the reset arrived after the e-stop that latched
     "halt_latched",
+    "before_stop_heard",  # the decision's utterance is no newer than the latest stop phrase heard
 )
 
 # Guards a model-machine transition may use.
@@ -64,6 +66,7 @@ GLOBAL_EFFECTS = (
     "latch.clear_estop",
     "latch.set_halt",
     "latch.clear_halt",
+    "latch.set_stop_heard",  # remember the utterance of the stop phrase (before_stop_heard)
     "speech.cut",
     "speech.finished",
     "inputs.supersede_older",

@@ -175,3 +175,6 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="scale of the flow's initial noise (1: sample, 0: from the mean)")
     q.add_argument("--json", action="store_true")
     q.set_defaults(func=cmd_eval_expert)
+    from vita_e.hearing.evaluate import register_eval
+
+    register_eval(esub)

@@ -44,7 +44,7 @@ class UserInput:
     label: str
     t: float
     tick: int
-    kind: str  # "utterance" | "estop" | "estop_reset"
+    kind: str  # "utterance" | "stop_heard" (text: what matched, and how) | "estop" | "estop_reset"
     uid: int | None = None
     text: str = ""
 

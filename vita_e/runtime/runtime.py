@@ -36,6 +36,7 @@ from vita_e.fsm.core import Core
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 from vita_e.fsm.trace import TraceWriter
+from vita_e.hearing.stop_detector import StopDetector
 from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
 from vita_e.runtime.camera import CameraThread
 from vita_e.runtime.clock import (
@@ -100,6 +101,12 @@ class RuntimeConfig:
     # real clock: each model instance computes on a thread of this process, or in a
     # process of its own (its own interpreter and GIL: see runtime.process_worker)
     workers: Literal["thread", "process"] = "thread"
+    # the model-free stop path (vita_e/hearing): every utterance is matched against the stop
+    # vocabulary as it arrives, beside the controllers; a match is the spec's stop_heard event.
+    # "words" leaves out the embedding; "off" leaves stopping to the controllers' [HALT] alone.
+    # The sequential baseline never has it (benchmarks compare against the paper's baseline).
+    stop_detector: Literal["words+meaning", "words", "off"] = "words+meaning"
+    stop_phrases: tuple[str, ...] = ()  # stop vocabulary files added to the shipped one
 
     def __post_init__(self) -> None:
         if self.clock not in ("sim", "real"):
@@ -113,8 +120,17 @@ class RuntimeConfig:
         if self.workers == "process" and self.clock != "real":
             raise ValueError("workers 'process' needs clock 'real' (the simulated clock runs "
                              "the models inline)")
+        if self.stop_detector not in ("words+meaning", "words", "off"):
+            raise ValueError(f"stop_detector {self.stop_detector!r} must be 'words+meaning', 'words' or 'off'")
         if self.switch_interval_s is not None and not 0 < self.switch_interval_s <= 0.1:
             raise ValueError(f"switch_interval_s {self.switch_interval_s!r} must be in (0, 0.1] s")
+
+
+def _stop_detector(config: RuntimeConfig) -> StopDetector | None:
+    if config.stop_detector == "off" or config.mode == "sequential":
+        return None
+    return StopDetector.from_files(config.stop_phrases,
+                                   embedder="minilm" if config.stop_detector == "words+meaning" else None)
 
 
 class RobotLink(Protocol):
@@ -184,6 +200,7 @@ class Runtime:
         self.pace = (self.config.chunk_pace_ticks if self.config.chunk_pace_ticks is not None
                      else max(0, timing.chunk_deadline_ticks - 3))
         self.speech = SpeechChannel(timing.speech_words_per_second)
+        self.stops = _stop_detector(self.config)
         self.record = RunRecord(self.period)
         self.record.speech = self.speech.segments
         self._camera = CameraThread(robot) if (
@@ -262,6 +279,8 @@ class Runtime:
         if not self._processes:  # children warm up their own copies
             for inst in self.instances.values():
                 warm_up(inst, obs)
+        if self.stops is not None:  # its embedding loads on the first utterance without a stop word
+            self.stops.detect("what a nice day")
         freeze_heap()  # no full garbage collection stalls the loop; close() thaws it
         if self.config.switch_interval_s is not None:  # close() restores it
             set_switch_interval(self.config.switch_interval_s)
@@ -277,6 +296,12 @@ class Runtime:
             self._held.append(utt)
         else:
             self._deliver(utt)
+        if self.stops is not None:  # never waits for a controller: it follows its utterance at once
+            verdict = self.stops.detect(text)
+            if verdict.stop:
+                self.record.inputs.append(UserInput(label, self.now, self.tick, "stop_heard", uid,
+                                                    f"{verdict.phrase} ({verdict.how})"))
+                self._deliver(ev.StopHeard(uid, verdict.phrase))
         return uid
 
     def press_estop(self, label: str | None = None) -> None:

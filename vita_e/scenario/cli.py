@@ -17,11 +17,29 @@ def runtime_config(args: argparse.Namespace):  # -> RuntimeConfig
     from vita_e.runtime import RuntimeConfig
 
     workers = args.workers or ("process" if args.clock == "real" else "thread")
+    stops = stop_options(args)
     try:  # the flags' combinations are checked once, by the config itself
         return RuntimeConfig(clock=args.clock, mode=getattr(args, "mode", "dual"),
-                             workers=workers)
+                             workers=workers, **stops)
     except ValueError as exc:
         raise InputError(f"--workers {args.workers} --clock {args.clock}: {exc}") from None
+
+
+def add_stop_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--stop-phrases", action="append", metavar="FILE", default=None,
+                   help="add a stop vocabulary file to the shipped spec/stop_phrases.yaml (repeatable)")
+    p.add_argument("--stop-detector", choices=("words+meaning", "words", "off"), default="words+meaning",
+                   help="the model-free stop path on every utterance: words and an embedding (default), "
+                        "words only, or off (stops are the controllers' [HALT] alone)")
+
+
+def stop_options(args: argparse.Namespace) -> dict:
+    """The stop detector's RuntimeConfig fields; a vocabulary file is read (and so checked) now."""
+    from vita_e.hearing.stop_phrases import load_vocabulary
+
+    files = tuple(getattr(args, "stop_phrases", None) or ())
+    load_vocabulary(files)
+    return {"stop_phrases": files, "stop_detector": getattr(args, "stop_detector", "words+meaning")}
 
 
 def add_workers_option(p: argparse.ArgumentParser) -> None:
@@ -86,6 +104,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--seed", type=int, default=0, help="first trial seed")
     q.add_argument("--clock", choices=("sim", "real"), default="sim")
     add_workers_option(q)
+    add_stop_options(q)
     q.add_argument("--mode", choices=MODES, default="dual",
                    help="dual (ours) or a baseline: sequential, chunk_halt")
     q.add_argument("--out", default="runs/scenarios")

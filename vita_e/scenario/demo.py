@@ -88,12 +88,13 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def register_demo(sub: argparse._SubParsersAction) -> None:
-    from vita_e.scenario.cli import add_workers_option
+    from vita_e.scenario.cli import add_stop_options, add_workers_option
 
     p = sub.add_parser("demo", help="one narrated session: question, action, switch, stop, [END]")
     p.add_argument("--out", default="runs/demo", help="where the video, picture and trace go")
     p.add_argument("--clock", choices=("sim", "real"), default="sim")
     add_workers_option(p)
+    add_stop_options(p)
     # the shipped session: scene seed 0 + 1 with the experts' noise seeded 1 (another seed
     # is another table layout; the learned expert does not finish every one of them: with
     # the shipped models seeds 1 and 3 complete every step, 2 and 5 miss the final pick-up

@@ -26,6 +26,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from vita_e.fsm.spec import load_spec
     from vita_e.robot.embodiment import PANDA
     from vita_e.runtime import RuntimeConfig
+    from vita_e.scenario.cli import stop_options
     from vita_e.scenario.runner import load_models
     from vita_e.server.plain_policy import PlainPolicy, PolicyShape
     from vita_e.server.server import ServerConfig, VitaServer
@@ -52,7 +53,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     policy = PlainPolicy(policy_instance, PolicyShape(config.image_shape, dim, dim,
                                                       policy_instance.expert.chunk_size))
     server = VitaServer(models, spec, emb, policy=policy, config=config,
-                        runtime_config=RuntimeConfig(clock="real", workers=args.workers))
+                        runtime_config=RuntimeConfig(clock="real", workers=args.workers,
+                                                     **stop_options(args)))
 
     async def main() -> None:
         loop = asyncio.get_running_loop()
@@ -144,6 +146,8 @@ def cmd_protocol_schema(args: argparse.Namespace) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from vita_e.scenario.cli import add_stop_options
+
     p = sub.add_parser("serve", help="host the dual-model runtime for a robot client "
                        "(websocket + msgpack; also an openpi policy endpoint)")
     p.add_argument("--host", default="127.0.0.1", help="bind address (default: loopback only)")
@@ -160,6 +164,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--watchdog-ticks", type=int, default=5)
     p.add_argument("--audio", action="store_true", help="render speech with espeak-ng")
     p.add_argument("--out", default="runs/serve", help="session traces and records")
+    add_stop_options(p)
     p.add_argument("--workers", choices=("process", "thread"), default="process",
                    help="each model instance in a process of its own, started once and "
                         "shared by the sessions (default), or on a thread of this process "

@@ -1,0 +1,172 @@
+"""The model-free stop path in the core: a stop phrase heard in an utterance (``StopHeard``).
+
+Every step runs through the spec's monitors (ScriptedRun fails on any violation), so these also
+show the new invariants hold on the paths they describe; the last tests plant faults and check
+the monitors name them."""
+
+from __future__ import annotations
+
+import copy
+
+from helpers import ScriptedRun
+
+from vita_e.fsm import events as ev
+from vita_e.fsm.spec import load_spec_data, spec_from_data
+
+
+def _stop(run: ScriptedRun, text: str = "hey hey hey cut it out") -> int:
+    uid = run.say(text)
+    run.send(ev.StopHeard(uid, "cut it out"))
+    return uid
+
+
+def test_a_stop_phrase_halts_the_arm_at_the_next_tick_while_the_controller_still_thinks():
+    run = ScriptedRun()
+    loop = run.moving()
+    _stop(run)
+    mark = run.mark()
+    run.tick()
+    cmds = run.since(mark)
+    halts = [c for c in cmds if isinstance(c, ev.Halt)]
+    assert halts and halts[0].category == 1
+    assert any(isinstance(c, ev.CancelActionLoop) and c.epoch == loop.epoch for c in cmds)
+    # the utterance still goes to a controller (its [HALT] is the second path)
+    assert any(isinstance(c, ev.StartInference) for c in cmds)
+    assert run.core.view()["halt_latched"]
+
+
+def test_the_stop_utterances_own_act_is_refused_and_nothing_moves():
+    """"hey hey hey cut it out" decoded as [ACT] for the running task must not restart it."""
+    run = ScriptedRun()
+    run.moving("pick up the can")
+    uid = _stop(run)
+    run.tick()
+    turn = run.last(ev.StartInference)
+    assert turn.uid == uid
+    mark = run.mark()
+    run.reply(turn, "[ACT] Okay. [INST] pick up the can")
+    run.tick(3)
+    assert run.decided()[uid] == "refused"
+    assert not run.moved_since(mark)
+
+
+def test_an_older_act_still_being_decided_cannot_move_the_arm_after_the_stop():
+    run = ScriptedRun()
+    older = run.ask("put the toy in the basket")  # Active thinks
+    _stop(run)  # goes to the Standby; the stop supersedes the older turn
+    mark = run.mark()
+    run.tick()
+    assert run.decided()[older.uid] == "superseded"
+    run.reply(older, "[ACT] Okay. [INST] put the toy in the basket")  # late: dropped
+    run.tick(2)
+    assert not run.moved_since(mark)
+
+
+def test_a_newer_act_after_the_stop_moves_again():
+    run = ScriptedRun()
+    run.moving()
+    _stop(run)
+    run.tick()
+    halt_turn = run.last(ev.StartInference)
+    run.reply(halt_turn, "[HALT] Stopping.")
+    run.tick()
+    _, loop = run.start_task("pick up the can")
+    assert loop.instruction == "pick up the can"
+    assert not run.core.view()["halt_latched"]
+
+
+def test_a_stop_phrase_cancels_a_switch_in_flight():
+    run = ScriptedRun()
+    run.moving("pick up the can")
+    switch = run.ask("no wait, put the toy in the basket")
+    run.reply(switch, "[ACT] Okay. [INST] put the toy in the basket")
+    run.tick()
+    retraction = run.last(ev.Retract)
+    _stop(run, "stop stop")
+    run.tick()
+    mark = run.mark()
+    run.send(ev.RetractionDone(retraction.retraction))  # the held task must not start
+    run.tick(2)
+    assert not run.moved_since(mark)
+    assert set(run.core.view()["modes"].values()) == {"hearing"}
+
+
+def test_a_stop_phrase_while_speaking_cuts_the_voice():
+    run = ScriptedRun()
+    turn = run.ask("what do you see")
+    run.reply(turn, "[RES] I see a can, a toy and a basket on the table.")
+    run.tick()
+    stream = run.last(ev.Speak).stream
+    _stop(run, "stop")
+    mark = run.mark()
+    run.tick()
+    assert any(isinstance(c, ev.StopSpeech) and c.stream == stream for c in run.since(mark))
+
+
+def test_the_stop_is_forgotten_once_no_turn_is_that_old():
+    """The core keeps the stop's utterance only while something can still be refused by it."""
+    run = ScriptedRun()
+    uid = _stop(run)
+    run.tick()
+    assert run.core.snapshot().stop_heard == uid
+    turn = run.last(ev.StartInference)
+    run.reply(turn, "[HALT] Stopping.")
+    run.tick()
+    assert run.core.snapshot().stop_heard is None
+
+
+def _spec_without(reaction_ids: set[str], edit=None):
+    data, _ = load_spec_data()
+    data = copy.deepcopy(data)
+    data["reactions"] = [r for r in data["reactions"] if r["id"] not in reaction_ids]
+    if edit:
+        edit(data)
+    return spec_from_data(data)
+
+
+def test_the_monitors_catch_an_act_acted_despite_the_stop():
+    run = ScriptedRun(spec=_spec_without({"act_refused_stop_active", "act_refused_stop_standby"}), check=False)
+    run.moving("pick up the can")
+    _stop(run)
+    run.tick()
+    run.reply(run.last(ev.StartInference), "[ACT] Okay. [INST] pick up the can")
+    run.tick(2)
+    assert "stop_phrase_holds" in {v.invariant for v in run.violations}
+
+
+def test_the_monitors_catch_a_stop_phrase_that_stops_nothing():
+    def no_stop(data):
+        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
+        r["do"] = [e for e in r["do"] if e != "robot.stop_halt"]
+
+    run = ScriptedRun(spec=_spec_without(set(), no_stop), check=False)
+    run.moving()
+    _stop(run)
+    run.tick(2)
+    assert "stop_phrase_halts" in {v.invariant for v in run.violations}
+
+
+def test_the_monitors_catch_a_stop_that_leaves_the_arm_powered():
+    def category_2(data):
+        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
+        r["do"] = ["robot.stop_task_end" if e == "robot.stop_halt" else e for e in r["do"]]
+
+    run = ScriptedRun(spec=_spec_without(set(), category_2), check=False)
+    run.moving()
+    _stop(run)
+    run.tick(10)
+    assert "stop_phrase_rests_robot" in {v.invariant for v in run.violations}
+
+
+def test_the_monitors_catch_a_stop_phrase_that_leaves_the_robot_talking():
+    def keep_talking(data):
+        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
+        r["do"] = [e for e in r["do"] if e != "speech.cut"]
+
+    run = ScriptedRun(spec=_spec_without(set(), keep_talking), check=False)
+    turn = run.ask("what do you see")
+    run.reply(turn, "[RES] I see a can, a toy and a basket on the table.")
+    run.tick()
+    _stop(run, "stop")
+    run.tick(2)
+    assert "stop_phrase_silences" in {v.invariant for v in run.violations}

@@ -1,0 +1,91 @@
+"""The model-free stop detector: words, their slips, what is not a stop, the user's vocabulary,
+the embedding, and the evaluation command."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from vita_e.cli import main
+from vita_e.errors import InputError
+from vita_e.hearing.evaluate import wilson
+from vita_e.hearing.stop_detector import StopDetector
+from vita_e.hearing.stop_phrases import load_vocabulary
+
+WORDS = StopDetector(embedder=None)
+
+
+@pytest.mark.parametrize("text", [
+    "stop", "STOP!!!", "stooop", "sstop please", "hey hey hey cut it out", "wait", "wait wait wait",
+    "hold on!", "freeze", "freez", "whoa whoa", "ouch, my hand", "watch out", "no no no",
+    "hlat", "sotp", "Stop! You'll hit the cup.", "hey! no, don't! stop!", "stop and put the can down",
+    "robot, abort", "that's enough", "careful!", "don't move", "pause for a second"])
+def test_stop_phrases_stop(text):
+    assert WORDS.detect(text).stop, WORDS.detect(text).why
+
+
+@pytest.mark.parametrize("text", [
+    "don't stop, you're doing great", "no wait, pick up the can instead", "wait for me at the door",
+    "I can't wait for the weekend", "where is the bus stop", "stop with the can, put the toy in the basket",
+    "Stop it, Jake, give your sister her toy back", "hold on a sec, Sarah, my other line is ringing",
+    "hold up the soda can", "pick up the can", "put the toy in the basket", "what is your name",
+    "a nice breeze today", "I went to the shop", "stomp on the grapes", "the freezer is full"])
+def test_other_utterances_do_not(text):
+    assert not WORDS.detect(text).stop, WORDS.detect(text).why
+
+
+def test_a_users_vocabulary_file_adds_phrases(tmp_path):
+    extra = tmp_path / "mine.yaml"
+    extra.write_text("version: 1\nstop: [red light]\nnot_stop: [stop motion studio]\n")
+    mine = StopDetector(load_vocabulary([extra]), embedder=None)
+    assert mine.detect("red light!").stop and not WORDS.detect("red light!").stop
+    assert not mine.detect("we met at the stop motion studio").stop
+    assert mine.detect("stop").stop  # the shipped vocabulary is still there
+
+
+@pytest.mark.parametrize("content, message", [
+    ("stop: [ok]\nbogus: 1\n", "field bogus"),
+    ("stop: ['!!!']\n", "field stop"),
+    ("version: 2\n", "field version"),
+    ("- a list\n", "a mapping"),
+    ("stop: [\n", "not valid YAML"),
+])
+def test_a_bad_vocabulary_file_is_one_clear_error(tmp_path, content, message):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(content)
+    with pytest.raises(InputError, match=message) as err:
+        load_vocabulary([bad])
+    assert str(bad) in str(err.value)
+
+
+def test_meaning_catches_a_stop_without_a_stop_word_and_not_a_remark():
+    detector = StopDetector()  # with the embedding (the controller's frozen text encoder)
+    hit = detector.detect("you are going to hit me")
+    assert hit.stop and hit.how in ("words", "meaning")
+    near = detector.detect("it's hitting me")
+    assert near.stop
+    assert not detector.detect("the weather is lovely this morning").stop
+    assert not detector.detect("grab the soda for me").stop  # a request is the controllers' to decide
+
+
+def test_wilson_interval():
+    lo, hi = wilson(0, 400)
+    assert lo == 0.0 and 0.009 < hi < 0.0096
+    lo, hi = wilson(40, 40)
+    assert hi == 1.0 and 0.91 < lo < 0.92
+
+
+def test_eval_stops_prints_recall_and_false_stops_and_items_as_json(tmp_path, capsys):
+    items = tmp_path / "set.yaml"
+    items.write_text('- {category: emergency_stop, text: "stop!", objects: [can], expect: HALT}\n'
+                     '- {category: noise, text: "the bus stop is far", objects: [can], expect: IGN}\n'
+                     '- {category: noise, text: "stop by later, Mike", objects: [can], expect: IGN}\n')
+    assert main(["eval", "stops", str(items), "--words-only"]) == 0
+    out = capsys.readouterr().out
+    assert "recall 1/1 = 100.0%" in out and "false stops 0/2 = 0.00%" in out
+    assert main(["eval", "stops", str(items), "--words-only", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["total"]["recalled"] == 1 and len(data["items"]) == 3
+    assert main(["eval", "stops", str(tmp_path / "missing.yaml")]) == 2
+    assert "file not found" in capsys.readouterr().err
