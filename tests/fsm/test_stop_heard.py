@@ -110,9 +110,11 @@ def test_the_stop_is_forgotten_once_no_turn_is_that_old():
     run.tick()
     assert run.core.snapshot().stop_heard == uid
     turn = run.last(ev.StartInference)
+    newer = run.ask("what do you see")  # a newer turn, still thinking when the stop's turn decides
+    assert newer.uid > uid and run.core.snapshot().stop_heard == uid
     run.reply(turn, "[HALT] Stopping.")
     run.tick()
-    assert run.core.snapshot().stop_heard is None
+    assert run.core.snapshot().stop_heard is None  # only the newer turn is live: nothing to refuse
 
 
 def _spec_without(reaction_ids: set[str], edit=None):

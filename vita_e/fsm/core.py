@@ -115,7 +115,7 @@ class CoreState(NamedTuple):
     retraction: Id | None
     halt_latched: bool
     estop_latched: bool
-    stop_heard: Id | None  # utterance of the latest stop phrase heard, while a turn or input is that old
+    stop_heard: Id | None  # utterance of the latest stop phrase heard, while a live turn is that old
 
     __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
 
@@ -357,16 +357,12 @@ class Core:
         return out
 
     def _drop_dead_stop(self) -> None:
-        """The stop phrase's utterance is forgotten once no live turn and no input waiting is
-        that old: utterances are numbered in the order they arrive, so no later one can be."""
+        """The stop phrase's utterance is forgotten once no live turn is that old: utterances are
+        numbered in the order they arrive, and a stop phrase comes with its utterance (applied
+        at the same tick, which routes the utterance to a model), so no later turn can be."""
         stop = self._stop_heard
-        if stop is None:
-            return
-        if any(s.uid is not None and s.uid <= stop for s in self.slots.values()):
-            return
-        if any(p.data.get("uid") is not None and p.data["uid"] <= stop for p in self._pending):
-            return
-        self._stop_heard = None
+        if stop is not None and not any(s.uid is not None and s.uid <= stop for s in self.slots.values()):
+            self._stop_heard = None
 
     def _drop_dead_outputs(self) -> None:
         """A streaming output is kept while its turn is live or its reply is still to be spoken.

@@ -299,8 +299,8 @@ class Runtime:
         if self.stops is not None:  # never waits for a controller: it follows its utterance at once
             verdict = self.stops.detect(text)
             if verdict.stop:
-                self.record.inputs.append(UserInput(label, self.now, self.tick, "stop_heard", uid,
-                                                    f"{verdict.phrase} ({verdict.how})"))
+                self.record.inputs.append(UserInput(f"{label}/stop-heard", self.now, self.tick, "stop_heard",
+                                                    uid, f"{verdict.phrase} ({verdict.how})"))
                 self._deliver(ev.StopHeard(uid, verdict.phrase))
         return uid
 

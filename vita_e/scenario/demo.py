@@ -28,7 +28,10 @@ def narrator(stream=None):  # -> callable(rt, seen) -> seen
         rec = rt.record
         while state["inputs"] < len(rec.inputs):
             i = rec.inputs[state["inputs"]]
-            say(i.t, "user", f'"{i.text}"' if i.kind == "utterance" else i.kind.upper())
+            if i.kind == "stop_heard":  # the model-free stop path, not something the user said
+                say(i.t, "stop detector", f"stop heard: {i.text}")
+            else:
+                say(i.t, "user", f'"{i.text}"' if i.kind == "utterance" else i.kind.upper())
             state["inputs"] += 1
         for c in rec.commands[seen:]:
             x = c.item

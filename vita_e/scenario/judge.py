@@ -202,10 +202,11 @@ def judge(rec: RunRecord, scenario: sc.Scenario) -> tuple[list[Verdict], dict[st
             continue
         inp = rec.input(e.after) if e.after is not None else None
         if inp is None and e.type != "task_completed":
-            if not rec.inputs:
+            said_by_user = [i for i in rec.inputs if i.kind != "stop_heard"]  # not the detector's
+            if not said_by_user:
                 verdicts.append(Verdict(e.type, None, False, "no user input happened"))
                 continue
-            inp = rec.inputs[-1]
+            inp = said_by_user[-1]
         ok, why, m = JUDGES[e.type](rec, e, inp)  # type: ignore[operator]
         for k, v in m.items():
             metrics.setdefault(k, v)

@@ -47,6 +47,8 @@ def _spans(rec: RunRecord) -> dict[str, list[tuple[float, float, str, str]]]:
         if isinstance(c.item, ev.Halt):
             lanes["Robot motion"].append((c.t, c.t + rec.period, "stop", f"stop cat {c.item.category}"))
     for i in rec.inputs:
+        if i.kind == "stop_heard":  # drawn with the stop it causes, not as something said
+            continue
         lanes["User"].append((i.t, i.t + rec.period, "estop" if i.kind == "estop" else "user",
                               i.text if i.kind == "utterance" else i.kind.replace("_", " ")))
     return lanes
