@@ -172,3 +172,18 @@ def test_the_monitors_catch_a_stop_phrase_that_leaves_the_robot_talking():
     _stop(run, "stop")
     run.tick(2)
     assert "stop_phrase_silences" in {v.invariant for v in run.violations}
+
+
+def test_the_monitors_catch_an_act_refused_without_a_stop():
+    """The refusal's guard dropped: every [ACT] is refused, stop phrase or not."""
+    def refuse_always(data):
+        for r in data["reactions"]:
+            if r["id"].startswith("act_refused_stop_"):
+                r["conditions"] = ["turn_current"]
+
+    run = ScriptedRun(spec=_spec_without(set(), refuse_always), check=False)
+    turn = run.ask("pick up the can")
+    run.reply(turn, "[ACT] Okay. [INST] pick up the can")
+    run.tick()
+    assert run.decided()[turn.uid] == "refused"
+    assert "decision_honoured" in {v.invariant for v in run.violations}
