@@ -20,3 +20,8 @@ core:Core._forget_turn:swap_func:a9e2e50b: >-
   never has that turn's text waiting (_try_speak pops the text the moment both are known, and
   every path that sets either calls it), so the guard is never what keeps a text; with `all`
   the same texts are dropped, and none of them would ever be read.
+
+# -- core: the stop phrase's utterance -----------------------------------------------------------
+core:Core._fx_set_stop_heard:cmp_flip:b13c751e: >-
+  `uid >= self._stop_heard` instead of `>`: for an equal uid the assignment stores the value
+  already held, so the state after is the same.

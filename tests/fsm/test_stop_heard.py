@@ -187,3 +187,66 @@ def test_the_monitors_catch_an_act_refused_without_a_stop():
     run.tick()
     assert run.decided()[turn.uid] == "refused"
     assert "decision_honoured" in {v.invariant for v in run.violations}
+
+
+def test_the_monitors_catch_a_newer_act_refused_after_a_stop():
+    """A refusal that outlives the stop (guarded by the HALT latch instead): the [ACT] of an
+    utterance newer than the stop phrase is refused, which no stop justifies."""
+    def refuse_while_latched(data):
+        for r in data["reactions"]:
+            if r["id"].startswith("act_refused_stop_"):
+                r["conditions"] = ["turn_current", "halt_latched"]
+
+    run = ScriptedRun(spec=_spec_without(set(), refuse_while_latched), check=False)
+    _stop(run, "stop")
+    run.tick()
+    run.reply(run.last(ev.StartInference), "[RES] Okay.")
+    run.tick()
+    turn = run.ask("pick up the can")
+    run.reply(turn, "[ACT] Okay. [INST] pick up the can")
+    run.tick()
+    assert run.decided()[turn.uid] == "refused"
+    assert "decision_honoured" in {v.invariant for v in run.violations}
+
+
+def test_a_voice_that_ends_by_itself_before_the_stop_applies_owes_nothing():
+    run = ScriptedRun()  # every step judged: stop_phrase_silences must not fire
+    turn = run.ask("what do you see")
+    run.reply(turn, "[RES] I see a can.")
+    run.tick()
+    stream = run.last(ev.Speak).stream
+    _stop(run, "stop")
+    run.send(ev.SpeechFinished(stream))  # before the tick that applies the stop
+    run.tick(2)
+
+
+def test_the_checkers_monitor_forgets_a_stop_no_turn_can_be_refused_by():
+    from vita_e.fsm.checker import present_ids
+
+    run = ScriptedRun()
+    _stop(run)
+    run.tick()
+    run.reply(run.last(ev.StartInference), "[HALT] Stopping.")
+    run.tick()
+    newer = run.say("what do you see")
+    run.tick()
+    run.monitor.forget_ids_except(present_ids(run.core.snapshot()))
+    assert run.monitor.t.stop_uid is None and newer > 0
+
+
+def test_a_voice_that_ended_by_itself_is_silent_without_a_cut():
+    """A core that does not cut a stream already reported finished (here: the spec's cut
+    dropped) still meets stop_phrase_silences: the voice is quiet."""
+    def no_cut(data):
+        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
+        r["do"] = [e for e in r["do"] if e != "speech.cut"]
+
+    run = ScriptedRun(spec=_spec_without(set(), no_cut), check=False)
+    turn = run.ask("what do you see")
+    run.reply(turn, "[RES] I see a can.")
+    run.tick()
+    stream = run.last(ev.Speak).stream
+    _stop(run, "stop")
+    run.send(ev.SpeechFinished(stream))
+    run.tick(2)
+    assert "stop_phrase_silences" not in {v.invariant for v in run.violations}
