@@ -88,6 +88,7 @@ class StopVerdict:
     phrase: str = ""
     how: str = ""
     why: str = ""
+    undecided: bool = False  # words alone: no stop word and no request; the meaning decides
 
 
 class SentenceEmbedder(Protocol):
@@ -203,6 +204,17 @@ class StopDetector:
         return parts if parts and len(parts) > 1 and any(p in self._cue_words for p in parts) else [word]
 
     def detect(self, text: str) -> StopVerdict:
+        """Words, then (if they leave it open) meaning."""
+        verdict = self.detect_words(text)
+        return self.by_meaning(text) if verdict.undecided else verdict
+
+    @property
+    def has_meaning(self) -> bool:
+        return self.embedder is not None
+
+    def detect_words(self, text: str) -> StopVerdict:
+        """The words alone (well under a millisecond): a verdict, or ``undecided`` when the
+        utterance holds no stop word and no request for a task."""
         raw, words, clause, commas = self._tokens(text)
         if not words:
             return StopVerdict(False, why="no words")
@@ -238,7 +250,7 @@ class StopDetector:
             return StopVerdict(False, why="; ".join(dropped))
         if self._request_after(words, 0):  # a request for a task, with no stop word: not a stop
             return StopVerdict(False, why="no stop word; a request for a task")
-        return self._by_meaning(text)
+        return StopVerdict(False, why="no stop word", undecided=self.has_meaning)
 
     # ------------------------------------------------------------ internals --
     @staticmethod
@@ -310,7 +322,8 @@ class StopDetector:
                     return True
         return False
 
-    def _by_meaning(self, text: str) -> StopVerdict:
+    def by_meaning(self, text: str) -> StopVerdict:
+        """The embedding's verdict on an utterance the words left open (tens of ms on a CPU)."""
         if self.embedder is None or not (self.vocabulary.stop_examples and self.vocabulary.not_stop_examples):
             return StopVerdict(False, why="no stop word")
         stop_e, not_e = self._example_vectors()

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import bisect
 import collections
+import concurrent.futures
 import contextlib
 import heapq
 import itertools
@@ -36,7 +37,7 @@ from vita_e.fsm.core import Core
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import Spec, load_spec
 from vita_e.fsm.trace import TraceWriter
-from vita_e.hearing.stop_detector import StopDetector
+from vita_e.hearing.stop_detector import StopDetector, StopVerdict
 from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
 from vita_e.runtime.camera import CameraThread
 from vita_e.runtime.clock import (
@@ -201,6 +202,9 @@ class Runtime:
                      else max(0, timing.chunk_deadline_ticks - 3))
         self.speech = SpeechChannel(timing.speech_words_per_second)
         self.stops = _stop_detector(self.config)
+        # real clock: the stop detector's embedding runs here, off the caller's thread
+        self._meaning = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="stop-meaning")
+        self._meaning_lock = threading.Lock()
         self.record = RunRecord(self.period)
         self.record.speech = self.speech.segments
         self._camera = CameraThread(robot) if (
@@ -296,13 +300,30 @@ class Runtime:
             self._held.append(utt)
         else:
             self._deliver(utt)
-        if self.stops is not None:  # never waits for a controller: it follows its utterance at once
-            verdict = self.stops.detect(text)
-            if verdict.stop:
-                self.record.inputs.append(UserInput(f"{label}/stop-heard", self.now, self.tick, "stop_heard",
-                                                    uid, f"{verdict.phrase} ({verdict.how})"))
-                self._deliver(ev.StopHeard(uid, verdict.phrase))
+        if self.stops is not None:  # never waits for a controller
+            verdict = self.stops.detect_words(text)  # at once: it follows its utterance
+            if verdict.undecided and self.clock.realtime:
+                # the embedding takes tens of ms: off the caller's thread (the server's event loop,
+                # the loop's own), so a detection by meaning may come a tick after its utterance
+                self._meaning.submit(self._stop_by_meaning, uid, text, label)
+            else:
+                self._stop_heard(uid, label, self.stops.by_meaning(text) if verdict.undecided else verdict)
         return uid
+
+    def _stop_by_meaning(self, uid: int, text: str, label: str) -> None:
+        try:
+            verdict = self.stops.by_meaning(text)  # type: ignore[union-attr]
+        except Exception as exc:  # the words already had their say; a broken embedding must be seen
+            self.record.notes.append((self.clock.now(), f"stop detector (meaning) failed: {exc!r}"))
+            return
+        with self._meaning_lock:
+            self._stop_heard(uid, label, verdict)
+
+    def _stop_heard(self, uid: int, label: str, verdict: StopVerdict) -> None:
+        if verdict.stop:
+            self.record.inputs.append(UserInput(f"{label}/stop-heard", self.now, self.tick, "stop_heard",
+                                                uid, f"{verdict.phrase} ({verdict.how})"))
+            self._deliver(ev.StopHeard(uid, verdict.phrase))
 
     def press_estop(self, label: str | None = None) -> None:
         """The e-stop input: no model is involved. The stop is commanded at the next tick."""
@@ -369,6 +390,7 @@ class Runtime:
         if self._closed:
             return
         self._closed = True
+        self._meaning.shutdown(wait=False, cancel_futures=True)
         for job in self._jobs.values():
             job.cancelled.set()
         for w in self._workers.values():

@@ -84,7 +84,9 @@ def halted(rec: RunRecord, e: sc.Halted, inp: UserInput) -> Result:
 
 
 def speech_cut(rec: RunRecord, e: sc.SpeechCut, inp: UserInput) -> Result:
-    live = [s for s in rec.speech if s.start <= inp.t < s.end]
+    # a voice cut at the very tick the input came (the model-free stop path cuts at the tick the
+    # utterance is delivered at) was being said when it came
+    live = [s for s in rec.speech if s.start <= inp.t < s.end or (s.cut_at is not None and abs(s.cut_at - inp.t) < 1e-9)]
     if not live:
         return False, f"nothing was being said when {inp.label!r} came", {}
     seg = live[0]
