@@ -126,6 +126,25 @@ def _spec_without(reaction_ids: set[str], edit=None):
     return spec_from_data(data)
 
 
+def _stop_phrase_doing(change):
+    """The spec with the stop_phrase reaction's effects changed by ``change`` (a planted fault)."""
+    def edit(data):
+        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
+        r["do"] = change(r["do"])
+
+    return _spec_without(set(), edit)
+
+
+def _refusals_guarded_by(conditions: list[str]):
+    """The spec with the stop refusals' guards replaced by ``conditions`` (a planted fault)."""
+    def edit(data):
+        for r in data["reactions"]:
+            if r["id"].startswith("act_refused_stop_"):
+                r["conditions"] = conditions
+
+    return _spec_without(set(), edit)
+
+
 def test_the_monitors_catch_an_act_acted_despite_the_stop():
     run = ScriptedRun(spec=_spec_without({"act_refused_stop_active", "act_refused_stop_standby"}), check=False)
     run.moving("pick up the can")
@@ -137,11 +156,7 @@ def test_the_monitors_catch_an_act_acted_despite_the_stop():
 
 
 def test_the_monitors_catch_a_stop_phrase_that_stops_nothing():
-    def no_stop(data):
-        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
-        r["do"] = [e for e in r["do"] if e != "robot.stop_halt"]
-
-    run = ScriptedRun(spec=_spec_without(set(), no_stop), check=False)
+    run = ScriptedRun(spec=_stop_phrase_doing(lambda do: [e for e in do if e != "robot.stop_halt"]), check=False)
     run.moving()
     _stop(run)
     run.tick(2)
@@ -149,11 +164,8 @@ def test_the_monitors_catch_a_stop_phrase_that_stops_nothing():
 
 
 def test_the_monitors_catch_a_stop_that_leaves_the_arm_powered():
-    def category_2(data):
-        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
-        r["do"] = ["robot.stop_task_end" if e == "robot.stop_halt" else e for e in r["do"]]
-
-    run = ScriptedRun(spec=_spec_without(set(), category_2), check=False)
+    category_2 = _stop_phrase_doing(lambda do: ["robot.stop_task_end" if e == "robot.stop_halt" else e for e in do])
+    run = ScriptedRun(spec=category_2, check=False)
     run.moving()
     _stop(run)
     run.tick(10)
@@ -161,11 +173,7 @@ def test_the_monitors_catch_a_stop_that_leaves_the_arm_powered():
 
 
 def test_the_monitors_catch_a_stop_phrase_that_leaves_the_robot_talking():
-    def keep_talking(data):
-        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
-        r["do"] = [e for e in r["do"] if e != "speech.cut"]
-
-    run = ScriptedRun(spec=_spec_without(set(), keep_talking), check=False)
+    run = ScriptedRun(spec=_stop_phrase_doing(lambda do: [e for e in do if e != "speech.cut"]), check=False)
     turn = run.ask("what do you see")
     run.reply(turn, "[RES] I see a can, a toy and a basket on the table.")
     run.tick()
@@ -176,12 +184,7 @@ def test_the_monitors_catch_a_stop_phrase_that_leaves_the_robot_talking():
 
 def test_the_monitors_catch_an_act_refused_without_a_stop():
     """The refusal's guard dropped: every [ACT] is refused, stop phrase or not."""
-    def refuse_always(data):
-        for r in data["reactions"]:
-            if r["id"].startswith("act_refused_stop_"):
-                r["conditions"] = ["turn_current"]
-
-    run = ScriptedRun(spec=_spec_without(set(), refuse_always), check=False)
+    run = ScriptedRun(spec=_refusals_guarded_by(["turn_current"]), check=False)
     turn = run.ask("pick up the can")
     run.reply(turn, "[ACT] Okay. [INST] pick up the can")
     run.tick()
@@ -192,12 +195,7 @@ def test_the_monitors_catch_an_act_refused_without_a_stop():
 def test_the_monitors_catch_a_newer_act_refused_after_a_stop():
     """A refusal that outlives the stop (guarded by the HALT latch instead): the [ACT] of an
     utterance newer than the stop phrase is refused, which no stop justifies."""
-    def refuse_while_latched(data):
-        for r in data["reactions"]:
-            if r["id"].startswith("act_refused_stop_"):
-                r["conditions"] = ["turn_current", "halt_latched"]
-
-    run = ScriptedRun(spec=_spec_without(set(), refuse_while_latched), check=False)
+    run = ScriptedRun(spec=_refusals_guarded_by(["turn_current", "halt_latched"]), check=False)
     _stop(run, "stop")
     run.tick()
     run.reply(run.last(ev.StartInference), "[RES] Okay.")
@@ -228,20 +226,16 @@ def test_the_checkers_monitor_forgets_a_stop_no_turn_can_be_refused_by():
     run.tick()
     run.reply(run.last(ev.StartInference), "[HALT] Stopping.")
     run.tick()
-    newer = run.say("what do you see")
+    run.say("what do you see")  # a newer turn is live
     run.tick()
     run.monitor.forget_ids_except(present_ids(run.core.snapshot()))
-    assert run.monitor.t.stop_uid is None and newer > 0
+    assert run.monitor.t.stop_uid is None
 
 
 def test_a_voice_that_ended_by_itself_is_silent_without_a_cut():
     """A core that does not cut a stream already reported finished (here: the spec's cut
     dropped) still meets stop_phrase_silences: the voice is quiet."""
-    def no_cut(data):
-        r = next(r for r in data["reactions"] if r["id"] == "stop_phrase")
-        r["do"] = [e for e in r["do"] if e != "speech.cut"]
-
-    run = ScriptedRun(spec=_spec_without(set(), no_cut), check=False)
+    run = ScriptedRun(spec=_stop_phrase_doing(lambda do: [e for e in do if e != "speech.cut"]), check=False)
     turn = run.ask("what do you see")
     run.reply(turn, "[RES] I see a can.")
     run.tick()

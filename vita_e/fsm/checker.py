@@ -294,7 +294,7 @@ class _Workers:
             self.conns.append(mine)
             self.procs.append(proc)
 
-    def expand(self, frontier: list[tuple[bytes, int, Any]]) -> list[tuple[tuple[str, ...], list[Any]]]:
+    def expand(self, frontier: list[tuple[bytes, int, Any]]) -> list[tuple[tuple[str, ...], list[Any], int]]:
         """``frontier``: (key, owner, whole state or None) in BFS order; owner -1 is this process
         (the state is given whole). Returns each one's expansion, in the same order, as
         (hits, [(canonical event, successor key or None, violations or None)], the worker that

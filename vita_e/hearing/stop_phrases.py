@@ -102,7 +102,7 @@ def read_vocabulary_file(path: Path | str) -> StopVocabularyFile:
 
 def load_vocabulary(extra: Sequence[Path | str] = (), default: Path | None = DEFAULT_PATH) -> StopVocabulary:
     """The shipped vocabulary (unless ``default`` is None) with every file of ``extra`` added."""
-    files = [f for f in ([default] if default is not None else []) + list(extra)]
+    files = ([default] if default is not None else []) + list(extra)
     read = [read_vocabulary_file(f) for f in files]
 
     def merged(lists: Iterable[list[str]]) -> tuple[tuple[str, ...], ...]:

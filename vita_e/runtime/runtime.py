@@ -21,6 +21,7 @@ import bisect
 import collections
 import concurrent.futures
 import contextlib
+import functools
 import heapq
 import itertools
 import threading
@@ -130,8 +131,15 @@ class RuntimeConfig:
 def _stop_detector(config: RuntimeConfig) -> StopDetector | None:
     if config.stop_detector == "off" or config.mode == "sequential":
         return None
-    return StopDetector.from_files(config.stop_phrases,
-                                   embedder="minilm" if config.stop_detector == "words+meaning" else None)
+    return _shared_stop_detector(config.stop_phrases, config.stop_detector)
+
+
+@functools.lru_cache(maxsize=8)
+def _shared_stop_detector(files: tuple[str, ...], mode: str) -> StopDetector:
+    """One detector per vocabulary and mode in a process: it holds nothing of a run, and every
+    runtime (a scenario trial, a server session) would otherwise read its files and embed its
+    examples again. The files are read once, when the first runtime that names them starts."""
+    return StopDetector.from_files(files, embedder="minilm" if mode == "words+meaning" else None)
 
 
 class RobotLink(Protocol):
@@ -204,7 +212,6 @@ class Runtime:
         self.stops = _stop_detector(self.config)
         # real clock: the stop detector's embedding runs here, off the caller's thread
         self._meaning = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="stop-meaning")
-        self._meaning_lock = threading.Lock()
         self.record = RunRecord(self.period)
         self.record.speech = self.speech.segments
         self._camera = CameraThread(robot) if (
@@ -316,8 +323,7 @@ class Runtime:
         except Exception as exc:  # the words already had their say; a broken embedding must be seen
             self.record.notes.append((self.clock.now(), f"stop detector (meaning) failed: {exc!r}"))
             return
-        with self._meaning_lock:
-            self._stop_heard(uid, label, verdict)
+        self._stop_heard(uid, label, verdict)  # one thread: detections by meaning come in order
 
     def _stop_heard(self, uid: int, label: str, verdict: StopVerdict) -> None:
         if verdict.stop:
