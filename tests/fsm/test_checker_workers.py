@@ -102,3 +102,29 @@ def test_a_worker_that_raises_fails_the_check_with_its_trace(monkeypatch):
     monkeypatch.setattr(Core, "handle", planted)
     with pytest.raises(RuntimeError, match="(?s)a checker worker failed.*planted fault in the core"):
         check(SPEC, SMALL, workers=2)
+
+
+def test_remembered_core_steps_change_nothing_explored(monkeypatch):
+    """A core step is taken once per (core state, next id, event) and reused beside other world
+    and monitor states; with nothing remembered the same graph, verdicts and counterexamples
+    come out (a key that left out something the step depends on would show here)."""
+    mutant = next(m for m in generate(load_spec_data()[0]) if m.id == "drop_reaction:estop_release")
+    spec = spec_from_data(mutant.data)
+    remembered = check(spec, SMALL, workers=1)
+    reused = []
+    original = Explorer.successors
+
+    def counting(self, state, max_id):
+        out = original(self, state, max_id)
+        reused.append(len(self._core_steps))
+        return out
+
+    monkeypatch.setattr(Explorer, "successors", counting)
+    once = check(spec, SMALL, workers=1)
+    assert max(reused) < once.transitions  # steps were reused: the comparison below means something
+    monkeypatch.setattr(Explorer, "CORE_STEPS_KEPT", 1)  # forgets each step before the next one
+    forgetting = check(spec, SMALL, workers=1)
+    assert remembered.states == forgetting.states > 1000
+    assert remembered.transitions == forgetting.transitions
+    assert remembered.invariants == forgetting.invariants
+    assert remembered.counterexamples == forgetting.counterexamples

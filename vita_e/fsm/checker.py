@@ -110,6 +110,8 @@ class Canonical:
 class Explorer:
     """One core, one monitor and one world, restored and stepped for every transition."""
 
+    CORE_STEPS_KEPT = 250_000  # core steps remembered (then forgotten all at once): bounds memory
+
     def __init__(self, spec: Spec, bounds: EnvBounds | None = None) -> None:
         self.spec = spec
         bounds = bounds or EnvBounds()
@@ -123,31 +125,34 @@ class Explorer:
         self._task_re = re.compile("|".join(map(re.escape, self.tasks))) if len(self.tasks) > 1 else None
         self.core = Core(spec)
         self.monitor = Monitor(spec)
+        # (core state's text, next id, event) -> (commands, view after, core state after, its
+        # text). The core's step depends on nothing else, and a third of the core states
+        # reached recur beside other world or monitor states; their step is taken once.
+        self._core_steps: dict[tuple[str, int, Any], tuple[list[Any], dict[str, Any], Any, str]] = {}
 
     def initial(self) -> tuple[Any, ...]:
         return (self.core.snapshot(), World().snapshot(), self.monitor.snapshot())
 
-    def canonical(self, state: tuple[Any, ...], text: str | None = None) -> Canonical:
+    def canonical(self, state: tuple[Any, ...], text: str | list[str] | None = None) -> Canonical:
         """Key equal for states equal up to renumbering ids (per kind) and naming the models.
 
         Works on the state's text: ids print as ``T#3``; no order in a snapshot depends
         on a model's name, so exchanging 'I' and 'II' in the text mirrors the state.
+        ``text`` is that text, or the text already split at its ids (``_ID_RE.split``).
         """
-        text = text if text is not None else repr(state)
+        parts = text if isinstance(text, list) else _ID_RE.split(text if text is not None else repr(state))
         swapped = state[0].slots[0].name == "II"  # the Active model is named I in the key
-        found = _ID_RE.findall(text)  # every id, in order of appearance, as (tag, digits)
-        by_tag: dict[str, list[tuple[int, str]]] = {}
-        for tag, digits in set(found):
-            by_tag.setdefault(tag, []).append((int(digits), digits))
+        tags, digits = parts[1::3], parts[2::3]  # every id, in order of appearance
+        by_tag: dict[str, set[str]] = {}
+        for tag, value in zip(tags, digits, strict=True):
+            by_tag.setdefault(tag, set()).add(value)
         table: dict[tuple[str, int], int] = {}
         rank_of: dict[tuple[str, str], int] = {}  # the same, keyed by the digits as they print
         for tag, values in by_tag.items():
-            values.sort()
-            for i, (value, digits) in enumerate(values, 1):
-                table[(tag, value)] = rank_of[(tag, digits)] = i
-        ranks = array("H", [rank_of[pair] for pair in found])
-        tags = [tag for tag, _ in found]
-        literal = _ID_RE.sub("#", text)
+            for i, value in enumerate(sorted(values, key=int), 1):
+                table[(tag, int(value))] = rank_of[(tag, value)] = i
+        ranks = array("H", [rank_of[pair] for pair in zip(tags, digits, strict=True)])
+        literal = "#".join(parts[0::3])
         if swapped:
             literal = literal.replace("'II'", "\x01").replace("'I'", "'II'").replace("\x01", "'I'")
         tasks = None
@@ -165,30 +170,44 @@ class Explorer:
 
     def successors(self, state: tuple[Any, ...], max_id: int
                    ) -> list[tuple[Any, tuple[Any, ...] | None, Any]]:
-        """[(event, next concrete state or None if it violates, its text or the violations)]."""
+        """[(event, next concrete state or None if it violates, its text split at its ids
+        (for :meth:`canonical`) or the violations)]."""
         core_snap, world_snap, mon_snap = state
         world = World.from_snapshot(world_snap)
         next_id = max_id + 1
         view = self.core.view_of_snapshot(core_snap)
         out = []
+        core_text = repr(core_snap)
         for event in list(world.enabled(view, next_id, self.bounds, self.independence)):
             if isinstance(event, ev.Utterance):
                 event = ev.Utterance(UttId(next_id), event.text)
-            self.core.restore(core_snap, next_id + 1)
+            step = self._core_steps.get((core_text, next_id, event))
+            if step is None:
+                self.core.restore(core_snap, next_id + 1)
+                commands = self.core.handle(event)
+                core_snap2 = self.core.snapshot()
+                step = (commands, self.core.view(), core_snap2, repr(core_snap2))
+                if len(self._core_steps) >= self.CORE_STEPS_KEPT:
+                    self._core_steps.clear()
+                self._core_steps[(core_text, next_id, event)] = step
+            commands, view_after, core_snap2, core_text2 = step
             self.monitor.restore(mon_snap)
-            commands = self.core.handle(event)
-            violations = self.monitor.step(event, commands, self.core.view())
+            violations = self.monitor.step(event, commands, view_after)
             if violations:
                 out.append((event, None, violations))
                 continue
             new_world = world.after(event, commands, self.bounds)
-            core_snap2, world_snap2 = self.core.snapshot(), new_world.snapshot()
-            core_text, world_text = repr(core_snap2), repr(world_snap2)
-            # dead ids the monitor remembers matter only while something else can still refer to them
-            self.monitor.forget_ids_except({(t, int(v)) for t, v in _ID_RE.findall(core_text + world_text)})
+            world_snap2 = new_world.snapshot()
+            # the state's text, split at its ids: the core's and the world's part first, for
+            # the dead ids the monitor remembers matter only while something else can still
+            # refer to them
+            parts = _ID_RE.split(f"({core_text2}, {world_snap2!r}, ")
+            self.monitor.forget_ids_except(set(zip(parts[1::3], map(int, parts[2::3]), strict=True)))
             mon_snap2 = self.monitor.snapshot()
-            out.append((event, (core_snap2, world_snap2, mon_snap2),
-                        f"({core_text}, {world_text}, {mon_snap2!r})"))
+            rest = _ID_RE.split(f"{mon_snap2!r})")
+            parts[-1] += rest[0]
+            parts += rest[1:]
+            out.append((event, (core_snap2, world_snap2, mon_snap2), parts))
         return out
 
     def view_of(self, state: tuple[Any, ...]) -> dict[str, Any]:
@@ -372,59 +391,75 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
     collecting = gc.isenabled()
     gc.disable()  # the graph is acyclic tuples and bytes: the collector would only rescan it, level after level
     try:
-        while frontier:
-            if len(parent) > max_states or (time_limit and time.perf_counter() - start > time_limit):
-                complete = False
-                break
-            if pool is None and workers > 1 and len(frontier) >= 64:
-                pool = _Workers(workers, spec, bounds, atoms)
+        try:
+            while frontier:
+                if len(parent) > max_states or (time_limit and time.perf_counter() - start > time_limit):
+                    complete = False
+                    break
+                if pool is None and workers > 1 and len(frontier) >= 64:
+                    pool = _Workers(workers, spec, bounds, atoms)
+                if pool is not None:
+                    expanded = pool.expand(pool.balance(frontier))
+                else:  # this process holds every state of the level
+                    wholes = [whole for _, _, whole in frontier]
+                    expanded = [(hits, [(cev, nc.key if nc else None, violations, (nxt, nc) if nc else None)
+                                        for cev, nxt, nc, violations in succ], -1)
+                                for hits, succ in _expand_batch(wholes, explorer, atoms)]  # type: ignore[arg-type]
+                nxt_frontier: list[tuple[bytes, int, tuple[tuple[Any, ...], Canonical] | None]] = []
+                stop = False
+                for (key, _, _), (hits, succ, owner) in zip(frontier, expanded, strict=True):
+                    for atom in hits:
+                        targets.setdefault(atom, set()).add(key)
+                    keys: list[tuple[bytes, str]] = []
+                    for cev, nkey, violations, *whole in succ:
+                        transitions += 1
+                        if nkey is None:
+                            for inv_id, detail in violations:
+                                if inv_id not in first:
+                                    first[inv_id] = (_path(parent, key) + [cev], detail)
+                            stop = stop or stop_at_first
+                            continue
+                        keys.append((nkey, cev.kind))
+                        if nkey not in parent:
+                            parent[nkey] = (key, cev)
+                            nxt_frontier.append((nkey, owner, whole[0] if whole else None))
+                    edges[key] = keys
+                if stop:
+                    complete = False
+                    break
+                frontier = nxt_frontier
+        finally:
             if pool is not None:
-                expanded = pool.expand(pool.balance(frontier))
-            else:  # this process holds every state of the level
-                wholes = [whole for _, _, whole in frontier]
-                expanded = [(hits, [(cev, nc.key if nc else None, violations, (nxt, nc) if nc else None)
-                                    for cev, nxt, nc, violations in succ], -1)
-                            for hits, succ in _expand_batch(wholes, explorer, atoms)]  # type: ignore[arg-type]
-            nxt_frontier: list[tuple[bytes, int, tuple[tuple[Any, ...], Canonical] | None]] = []
-            stop = False
-            for (key, _, _), (hits, succ, owner) in zip(frontier, expanded, strict=True):
-                for atom in hits:
-                    targets.setdefault(atom, set()).add(key)
-                keys: list[tuple[bytes, str]] = []
-                for cev, nkey, violations, *whole in succ:
-                    transitions += 1
-                    if nkey is None:
-                        for inv_id, detail in violations:
-                            if inv_id not in first:
-                                first[inv_id] = (_path(parent, key) + [cev], detail)
-                        stop = stop or stop_at_first
-                        continue
-                    keys.append((nkey, cev.kind))
-                    if nkey not in parent:
-                        parent[nkey] = (key, cev)
-                        nxt_frontier.append((nkey, owner, whole[0] if whole else None))
-                edges[key] = keys
-            if stop:
-                complete = False
-                break
-            frontier = nxt_frontier
+                pool.close()
+        if complete:
+            _check_leads_to(leads, parent, edges, targets, first)
     finally:
-        if pool is not None:
-            pool.close()
         if collecting:
-            gc.enable()
+            gc.enable()  # only now: a collection in the leads-to pass would rescan the whole graph, often
 
-    # leads-to: every explored state must reach a target state
+    invariants = {inv.id: ("violated" if inv.id in first else "holds") for inv in spec.invariants}
+    counterexample = None
+    per_invariant = {k: [e.to_dict() for e in replay_concrete(spec, explorer.bounds, v[0])]
+                     for k, v in first.items()}
+    if first:
+        shortest = min(first, key=lambda k: len(first[k][0]))
+        counterexample = per_invariant[shortest]
+    return CheckResult(len(parent), transitions, time.perf_counter() - start, invariants, counterexample,
+                       {k: v[1] for k, v in first.items()}, per_invariant, complete, bounds.to_dict())
+
+
+def _check_leads_to(leads: list[Any], parent: dict[bytes, Any], edges: dict[bytes, list[tuple[bytes, str]]],
+                    targets: dict[str, set[bytes]], first: dict[str, tuple[list[Any], str]]) -> None:
+    """Every explored state (of the invariant's source) can reach one of its target states, by
+    backward reachability over the explored graph; a state that cannot goes into ``first``."""
     for inv in leads:
-        if not complete:
-            break
         excluded = set(inv.without)
         reverse: dict[bytes, list[bytes]] = {}
         for k, succ in edges.items():
             for n, kind in succ:
                 if kind not in excluded:  # e.g. no e-stop or fault may be what rescues the system
                     reverse.setdefault(n, []).append(k)
-        good = set(targets.get(inv.target, set()))  # type: ignore[arg-type]
+        good = set(targets.get(inv.target, set()))
         frontier = deque(good)
         while frontier:
             k = frontier.popleft()
@@ -436,16 +471,6 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
         bad = [k for k in parent if k in sources and k not in good]  # parent keeps BFS order
         if bad:
             first[inv.id] = (_path(parent, bad[0]), f"state cannot return to {inv.target}")
-
-    invariants = {inv.id: ("violated" if inv.id in first else "holds") for inv in spec.invariants}
-    counterexample = None
-    per_invariant = {k: [e.to_dict() for e in replay_concrete(spec, explorer.bounds, v[0])]
-                     for k, v in first.items()}
-    if first:
-        shortest = min(first, key=lambda k: len(first[k][0]))
-        counterexample = per_invariant[shortest]
-    return CheckResult(len(parent), transitions, time.perf_counter() - start, invariants, counterexample,
-                       {k: v[1] for k, v in first.items()}, per_invariant, complete, bounds.to_dict())
 
 
 def replay_concrete(spec: Spec, bounds: EnvBounds, path: list[Any]) -> list[Any]:

@@ -15,22 +15,24 @@ takes).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 from vita_e.fsm import events as ev
 
 Phase = Literal["still", "moving", "stopping"]
 
 
-@dataclass(frozen=True, slots=True)
-class AbstractRobot:
+class AbstractRobot(NamedTuple):
+    """The arm as the commands leave it (immutable: each step gives a new one)."""
+
     phase: Phase = "still"
     powered: bool = True  # a category-0/1 stop removes power (brakes); 2 keeps it (servo)
     stopped: bool = False  # a stop came, and no task has started since
     rest_in: int = 0  # while stopping: ticks from the stop until the arm is at rest
     motion: tuple[Any, ...] | None = None  # what moves it: (epoch, index) of a chunk, or a retraction
     category: int | None = None  # of the stop in progress (or that brought it to rest)
+
+    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
 
     def after_command(self, cmd: Any, stop_ticks: Any) -> AbstractRobot:
         if isinstance(cmd, ev.Halt):
@@ -44,11 +46,11 @@ class AbstractRobot:
                 rest_in, category = min(rest_in, self.rest_in), min(category, self.category)
             return AbstractRobot("stopping", powered, True, rest_in, None, category)
         if isinstance(cmd, ev.StartActionLoop):
-            return replace(self, stopped=False, powered=True)
+            return self._replace(stopped=False, powered=True)
         if isinstance(cmd, ev.ExecuteChunk):
-            return replace(self, phase="moving", rest_in=0, motion=(cmd.epoch, cmd.index), category=None)
+            return self._replace(phase="moving", rest_in=0, motion=(cmd.epoch, cmd.index), category=None)
         if isinstance(cmd, ev.Retract):
-            return replace(self, phase="moving", rest_in=0, motion=(cmd.retraction,), category=None)
+            return self._replace(phase="moving", rest_in=0, motion=(cmd.retraction,), category=None)
         return self
 
     def at_tick(self) -> AbstractRobot:
@@ -66,7 +68,7 @@ class AbstractRobot:
             return self
         if (isinstance(event, ev.ChunkExecuted) and self.motion == (event.epoch, event.index)) or (
                 isinstance(event, ev.RetractionDone) and self.motion == (event.retraction,)):
-            return replace(self, phase="still", motion=None)
+            return self._replace(phase="still", motion=None)
         return self
 
     def at_rest_within(self, ticks: int) -> bool:
