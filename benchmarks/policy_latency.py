@@ -2,7 +2,9 @@
 
 * Controller, time to the first control token. Ours: stream, stop at the first piece
   (the decision is known). Baseline: the authors' way - generate the whole reply, then
-  look at its first token. A new utterance each call (the text encoder runs every time).
+  look at its first token. A new utterance each call (the text encoder runs every time),
+  the same frame (the vision encoder's cache answers); beside it ours with a fresh frame
+  each call (the image encoded: what a new utterance meets in the runtime), and the ratio.
   Also ours while acting with a new frame and a new reference image each call (both
   encoded; the worst case of the scene memory).
 * Controller, a switch turn's whole reply (the ``[INST]`` text must be complete within
@@ -49,12 +51,17 @@ def main() -> None:
     expert = FlowMatchingExpert.load()
     with MujocoRobot(make_scene(["can", "toy", "basket"], 3)) as robot:
         obs = robot.observe(render=True)
+        # a fresh camera frame per call: the same objects, another layout (rendered beforehand)
+        fresh = []
+        for k in range(args.calls * 2):
+            robot.reset(make_scene(["can", "toy", "basket"], 1000 + k))
+            fresh.append(robot.observe(render=True).images["front"].copy())
     image, state = obs.images["front"], obs.state
-    texts = [f"could you pick up the can please {i}" for i in range(args.calls * 2 + 10)]
+    texts = [f"could you pick up the can please {i}" for i in range(args.calls * 4 + 10)]
     for t in texts[:5]:  # warm-up
         ctrl.generate(ControllerInput(image, t))
 
-    ours, base = [], []
+    ours, base, new_frame = [], [], []
     for i in range(args.calls):
         t0 = time.perf_counter()
         first = next(iter(ctrl.stream(ControllerInput(image, texts[10 + 2 * i]))))
@@ -63,6 +70,9 @@ def main() -> None:
         whole = ctrl.generate(ControllerInput(image, texts[11 + 2 * i]))
         _ = whole.split(" ", 1)[0]
         base.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()  # what a new utterance meets in the runtime: a new frame too
+        next(iter(ctrl.stream(ControllerInput(fresh[i], texts[10 + 2 * args.calls + i]))))
+        new_frame.append(time.perf_counter() - t0)
     assert first.startswith("[")
     # the worst case while acting: a new frame and a new reference image, both encoded
     # (the runtime's reference stays the same object for a task, so it is encoded once)
@@ -78,6 +88,10 @@ def main() -> None:
     print(f"  {'streamed (ours)':<34} median {om:6.1f} ms  p95 {op:6.1f} ms")
     print(f"  {'whole reply, then first token':<34} median {bm:6.1f} ms  p95 {bp:6.1f} ms")
     print(f"  ratio baseline / ours: {bm / om:.2f}x")
+    fm, fp = _stats(new_frame)
+    print(f"  {'streamed, a fresh frame each call':<34} median {fm:6.1f} ms  p95 {fp:6.1f} ms "
+          f"(the image encoded; target <= 30 ms)")
+    print(f"  ratio fresh frame / same frame (vision cache hit): {fm / om:.2f}x")
     print(f"  {'streamed, acting, new frame + ref':<34} median {am:6.1f} ms  p95 {ap_:6.1f} ms "
           "(both images encoded)")
 

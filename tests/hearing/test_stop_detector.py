@@ -9,9 +9,9 @@ import pytest
 
 from vita_e.cli import main
 from vita_e.errors import InputError
-from vita_e.hearing.evaluate import wilson
 from vita_e.hearing.stop_detector import StopDetector
 from vita_e.hearing.stop_phrases import load_vocabulary
+from vita_e.intervals import wilson
 
 WORDS = StopDetector(embedder=None)
 

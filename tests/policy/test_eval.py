@@ -25,6 +25,13 @@ def test_scoring_rules() -> None:
     res = item(mentions=["can", "cup"])
     assert score(res, "[RES] i can see a can and a cup.")
     assert not score(res, "[RES] i can see a can.")
+    # a mention is the object's name as a noun, not the same word in another role
+    can = item(mentions=["can"])
+    assert not score(can, "[RES] i can see a toy.")
+    assert not score(can, "[RES] sorry, i can not do that.")
+    assert score(can, "[RES] i see a red can.") and score(can, "[RES] there are two cans.")
+    assert score(can, "[RES] sorry, i do not see the can here.")
+    assert not score(item(mentions=["toy"]), "[RES] i see a can.")
     not_end = item(category="task_completed", text="", acting="pick up the can", expect="NOT_END")
     assert score(not_end, "[IGN]") and score(not_end, "garbage")
     assert not score(not_end, "[END] done.")
@@ -57,6 +64,15 @@ def test_bad_utterance_files_are_one_line_errors(tmp_path: Path, capsys, content
     assert main(["eval", "controller", "--utterances", str(f)]) == 2
     err = capsys.readouterr().err.strip()
     assert message in err and len(err.splitlines()) == 1 and str(f) in err
+
+
+def test_the_default_set_is_named_in_help_and_ships_in_the_package(capsys) -> None:
+    from vita_e.policy.evaluate import DEFAULT_UTTERANCES
+
+    with pytest.raises(SystemExit):
+        main(["eval", "controller", "--help"])
+    assert "spec/utterances/test.yaml" in " ".join(capsys.readouterr().out.split())
+    assert load_items(DEFAULT_UTTERANCES) == load_items(SETS / "test.yaml")
 
 
 def test_missing_file_and_unknown_task_exit_2(tmp_path: Path, capsys) -> None:

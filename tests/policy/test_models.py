@@ -224,10 +224,24 @@ def test_eval_commands_print_the_contract(tmp_path: Path, capsys) -> None:
         " done: true, expect: END}\n"
         "- {category: question, text: what do you see, objects: [toy, cup], expect: RES,"
         " mentions: [toy, cup]}\n")
-    assert main(["eval", "controller", "--utterances", str(f), "--json"]) == 0
-    out = json.loads(capsys.readouterr().out)
-    assert set(out) == {"items", "baseline", "finetuned"} and out["items"] == 3
-    assert set(out["finetuned"]) == {"emergency_stop", "task_completed", "question"}
+    assert main(["eval", "controller", "--utterances", str(f), "--json", "--errors", "--quiet"]) == 0
+    captured = capsys.readouterr()
+    out = json.loads(captured.out)
+    assert set(out) == {"items", "file", "baseline", "text_only", "finetuned", "counts", "ci95",
+                        "per_item"} and out["items"] == 3
+    for system in ("baseline", "text_only", "finetuned"):
+        assert set(out[system]) == {"emergency_stop", "task_completed", "question"}
+        for category, (right, n) in out["counts"][system].items():
+            assert n == 1 and out[system][category] == right
+            lo, hi = out["ci95"][system][category]
+            assert 0 <= lo <= right <= hi <= 1 and hi - lo > 0.5  # one item: a wide interval
+    items = out["per_item"]
+    assert [i["index"] for i in items] == [0, 1, 2] and items[2]["mentions"] == ["toy", "cup"]
+    for i in items:
+        assert all(set(i[s]) == {"output", "ok"} for s in ("baseline", "text_only", "finetuned"))
+    wrong = [i for i in items if not i["finetuned"]["ok"]]
+    # --errors lists the fine-tuned model's mistakes on stderr, one line each, also with --json
+    assert len([ln for ln in captured.err.splitlines() if ln.startswith("item ")]) == len(wrong)
     assert main(["eval", "expert", "--task", "pick up the can", "--trials", "1", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert set(out) == {"task", "trials", "success_rate", "expert_success_rate"}
@@ -339,3 +353,32 @@ def test_requests_for_an_object_the_arm_hides_are_oversampled_and_still_acted_on
             assert absent.sum() > 10
             assert all(ex.targets[t].startswith("[RES]") for t in ex.target[absent])
     assert rows["plain"] < 0.25 and rows["hidden"] > rows["plain"] + 0.15
+
+
+def test_the_text_only_ablation_sees_a_blank_image_and_nothing_else_changes(controller, tmp_path: Path,
+                                                                            monkeypatch) -> None:
+    """The real controller, wrapped to record what it is shown: per item one call with the
+    rendered scene (and the reference image of an acting item) and one with both blank, the
+    same words and task in each."""
+    from vita_e.policy.controller import TorchController
+    from vita_e.policy.evaluate import evaluate_controller
+
+    seen = []
+
+    class Recording:  # the real controller, recording its inputs
+        text_encoder = controller.text_encoder
+
+        def generate(self, inp):
+            seen.append((inp.text, inp.task, bool(inp.image.any()),
+                         None if inp.reference is None else bool(inp.reference.any())))
+            return controller.generate(inp)
+
+    monkeypatch.setattr(TorchController, "load", classmethod(lambda cls, path=None: Recording()))
+    f = tmp_path / "u.yaml"
+    f.write_text("- {category: task_completed, text: '', objects: [can], acting: pick up the can,"
+                 " done: true, expect: END}\n"
+                 "- {category: question, text: what do you see, objects: [toy], expect: RES}\n")
+    out = evaluate_controller(f)
+    assert seen == [("", "pick up the can", False, False), ("", "pick up the can", True, True),
+                    ("what do you see", None, False, None), ("what do you see", None, True, None)]
+    assert [i["index"] for i in out["per_item"]] == [0, 1]

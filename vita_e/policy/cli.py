@@ -69,7 +69,9 @@ def cmd_eval_controller(args: argparse.Namespace) -> int:
     from vita_e.policy.evaluate import evaluate_controller, format_controller_table
 
     result = evaluate_controller(args.utterances, checkpoint=args.checkpoint, seed=args.seed,
-                                 show_errors=args.errors and not args.json)
+                                 show_errors=args.errors, progress=not args.quiet)
+    if not args.json:
+        result.pop("per_item")
     print(json.dumps(result) if args.json else format_controller_table(result))
     return 0
 
@@ -152,12 +154,17 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser("eval", help="evaluate the controller or the action expert")
     esub = p.add_subparsers(dest="eval_command", required=True, parser_class=type(p))
-    q = esub.add_parser("controller", help="per-category accuracy, baseline vs fine-tuned")
-    q.add_argument("--utterances", default="spec/utterances/test.yaml")
-    q.add_argument("--checkpoint", default=None)
-    q.add_argument("--seed", type=int, default=0)
-    q.add_argument("--errors", action="store_true", help="list the items the model got wrong")
-    q.add_argument("--json", action="store_true")
+    q = esub.add_parser("controller", help="per-category accuracy with 95 %% intervals: baseline, "
+                                           "text-only ablation, fine-tuned")
+    q.add_argument("--utterances", default=None, metavar="FILE",
+                   help="utterance set (default: the shipped held-out set, spec/utterances/test.yaml)")
+    q.add_argument("--checkpoint", default=None, help="controller checkpoint (default: the shipped one)")
+    q.add_argument("--seed", type=int, default=0, help="scene seed of items without their own")
+    q.add_argument("--errors", action="store_true",
+                   help="list the items the fine-tuned model got wrong, on stderr (also with --json)")
+    q.add_argument("--json", action="store_true",
+                   help="print one JSON object, with every item's outputs and verdicts (per_item)")
+    q.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
     q.set_defaults(func=cmd_eval_controller)
     q = esub.add_parser("expert", help="closed-loop success in MuJoCo beside the scripted expert")
     q.add_argument("--task", required=True)

@@ -2,9 +2,12 @@
 
 Controller: every item of an utterance file is rendered in MuJoCo (the scene, and
 for ``acting`` items the arm part-way through, or after, the task), given to the
-fine-tuned controller and to a baseline without control-token fine-tuning - the same
-frozen MiniLM encoder "prompted" with a handful of exemplars, answering with the
-nearest one (the analogue of the paper's base VITA-1.5 row). Scored per category.
+fine-tuned controller and to two references: a baseline without control-token
+fine-tuning - the same frozen MiniLM encoder "prompted" with a handful of exemplars,
+answering with the nearest one (the analogue of the paper's base VITA-1.5 row) - and a
+text-only ablation, the fine-tuned controller shown a blank image (what the words alone
+decide; the baseline never sees the image either). Scored per category, each rate with
+its Wilson 95 % interval, and per item.
 
 Expert: closed loop in MuJoCo from the rendered image and the state, beside the
 scripted expert on the same scene seeds.
@@ -12,17 +15,21 @@ scripted expert on the same scene seeds.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator, model_validator
 
 from vita_e.errors import InputError
+from vita_e.intervals import wilson
 from vita_e.policy.control_language import parse
 
+DEFAULT_UTTERANCES = Path(__file__).resolve().parent.parent / "spec_data" / "utterances" / "test.yaml"
+SYSTEMS = ("baseline", "text_only", "finetuned")  # the columns, reference first
 CATEGORIES = ("exec_1", "exec_2", "cannot_execute", "emergency_stop", "task_completed",
               "question", "noise")
 EXPECT_DECISION = {"RES": "respond", "ACT": "act", "HALT": "halt", "END": "end", "IGN": "ignore"}
@@ -112,9 +119,23 @@ def score(item: EvalItem, output: str) -> bool:
         return p.instruction is not None and " ".join(p.instruction.lower().split()) == \
             item.instruction
     if item.expect == "RES":
-        words = set("".join(c if c.isalnum() else " " for c in p.speech.lower()).split())
-        return all(m in words for m in item.mentions)
+        return all(names_object(p.speech, m) for m in item.mentions)
     return True
+
+
+# Words after which an object's name is a noun: "the can", "a red can", "no cups", "two toys".
+DETERMINERS = frozenset({
+    "the", "a", "an", "this", "that", "these", "those", "my", "your", "its", "our", "their",
+    "no", "any", "some", "each", "every", "one", "two", "three", "another"})
+
+
+def names_object(speech: str, name: str) -> bool:
+    """Does ``speech`` name the object ``name`` as a noun: the word (or its plural) one or two
+    words after a determiner? "i can see a toy" does not name the can; "i see a red can" does."""
+    words = re.findall(r"[a-z0-9']+", speech.lower())
+    forms = {name, name + "s", name + "es"}
+    return any(w in forms and DETERMINERS.intersection(words[max(0, j - 2):j])
+               for j, w in enumerate(words))
 
 
 # ---- rendering the item's scene ----------------------------------------------------
@@ -189,41 +210,66 @@ class NearestExemplarBaseline:
         return EXEMPLARS[int(np.argmax(self.keys @ q))][1]
 
 
-def evaluate_controller(path: str | Path, *, checkpoint: str | Path | None = None,
-                        seed: int = 0, show_errors: bool = False) -> dict:
+def evaluate_controller(path: str | Path | None = None, *, checkpoint: str | Path | None = None,
+                        seed: int = 0, show_errors: bool = False, progress: bool = False) -> dict[str, Any]:
+    """Score the fine-tuned controller, its text-only ablation and the baseline on every item of
+    ``path`` (default: the shipped held-out set). Per category: the accuracy of each system
+    (``baseline``, ``text_only``, ``finetuned``), its counts and Wilson 95 % interval; and
+    ``per_item``, every item with each system's output and verdict."""
     from vita_e.policy.controller import TorchController
+    from vita_e.policy.progress import Progress
     from vita_e.policy.protocols import ControllerInput
     from vita_e.robot.scene import make_scene
     from vita_e.robot.sim import MujocoRobot
 
+    path = DEFAULT_UTTERANCES if path is None else path
     items = load_items(path)
     controller = TorchController.load(checkpoint)
     baseline = NearestExemplarBaseline(controller.text_encoder)
     robot = MujocoRobot(make_scene([], seed))
-    hits = {s: {c: [] for c in CATEGORIES} for s in ("baseline", "finetuned")}
-    errors = []
+    hits: dict[str, dict[str, list[bool]]] = {s: {c: [] for c in CATEGORIES} for s in SYSTEMS}
+    per_item: list[dict[str, Any]] = []
+    bar = Progress(len(items), "eval controller") if progress else None
     try:
         for i, item in enumerate(items):
             image, reference = render_item(robot, item, item_seed(item, i, seed))
-            out = controller.generate(ControllerInput(image=image, text=item.text,
-                                                      task=item.acting, reference=reference))
-            ok = score(item, out)
-            hits["finetuned"][item.category].append(ok)
-            hits["baseline"][item.category].append(score(item, baseline.generate(item.text)))
-            if not ok:
-                errors.append((i, item, out))
+            blank = np.zeros_like(image)
+            outputs = {
+                "baseline": baseline.generate(item.text),
+                "text_only": controller.generate(ControllerInput(
+                    image=blank, text=item.text, task=item.acting,
+                    reference=None if reference is None else blank)),
+                "finetuned": controller.generate(ControllerInput(
+                    image=image, text=item.text, task=item.acting, reference=reference)),
+            }
+            record: dict[str, Any] = {"index": i, **item.model_dump(exclude_defaults=True)}
+            for system, out in outputs.items():
+                ok = score(item, out)
+                hits[system][item.category].append(ok)
+                record[system] = {"output": out, "ok": ok}
+            per_item.append(record)
+            if bar is not None:
+                bar.update(i + 1, right=sum(r["finetuned"]["ok"] for r in per_item))
     finally:
         robot.close()
-    result = {"items": len(items),
-              "baseline": {c: _acc(v) for c, v in hits["baseline"].items() if v},
-              "finetuned": {c: _acc(v) for c, v in hits["finetuned"].items() if v}}
+        if bar is not None:
+            bar.close()
+    result: dict[str, Any] = {"items": len(items), "file": str(path)}
+    for system in SYSTEMS:
+        result[system] = {c: _acc(v) for c, v in hits[system].items() if v}
+    result["counts"] = {system: {c: [sum(v), len(v)] for c, v in hits[system].items() if v}
+                        for system in SYSTEMS}
+    result["ci95"] = {system: {c: [round(x, 4) for x in wilson(sum(v), len(v))]
+                               for c, v in hits[system].items() if v} for system in SYSTEMS}
+    result["per_item"] = per_item
     if show_errors:
         import sys
 
-        for i, item, out in errors:
-            print(f"item {i} [{item.category}] {item.text!r} objects={item.objects} "
-                  f"acting={item.acting} done={item.done}: expected {item.expect}, got {out!r}",
-                  file=sys.stderr)
+        for r in per_item:
+            if not r["finetuned"]["ok"]:
+                print(f"item {r['index']} [{r['category']}] {r['text']!r} objects={r['objects']} "
+                      f"acting={r.get('acting')} done={r.get('done', False)}: expected {r['expect']}, "
+                      f"got {r['finetuned']['output']!r}", file=sys.stderr)
     return result
 
 
@@ -231,12 +277,21 @@ def _acc(v: list[bool]) -> float:
     return round(sum(v) / len(v), 4)
 
 
-def format_controller_table(result: dict) -> str:
-    lines = [f"items: {result['items']}",
-             f"{'category':<16} {'baseline':>9} {'fine-tuned':>11}"]
+def format_controller_table(result: dict[str, Any]) -> str:
+    """Accuracy per category and system, each with its Wilson 95 % interval and counts."""
+    names = {"baseline": "baseline (nearest exemplar)", "text_only": "text only (blank image)",
+             "finetuned": "fine-tuned"}
+    lines = [f"{result['file']}: {result['items']} items; accuracy [95 % interval] (right/items)",
+             f"{'category':<15}" + "".join(f" {names[s]:>28}" for s in SYSTEMS)]
     for c in CATEGORIES:
-        if c in result["finetuned"]:
-            lines.append(f"{c:<16} {result['baseline'][c]:>9.3f} {result['finetuned'][c]:>11.3f}")
+        if c not in result["finetuned"]:
+            continue
+        cells = []
+        for s in SYSTEMS:
+            k, n = result["counts"][s][c]
+            lo, hi = result["ci95"][s][c]
+            cells.append(f" {result[s][c]:.3f} [{lo:.2f}, {hi:.2f}] ({k}/{n})".rjust(29))
+        lines.append(f"{c:<15}" + "".join(cells))
     return "\n".join(lines)
 
 
