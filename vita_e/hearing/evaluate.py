@@ -56,10 +56,16 @@ def read_set(path: Path) -> list[tuple[str, bool]]:
     return out
 
 
-def evaluate(detector: StopDetector, files: list[Path]) -> list[Scored]:
+def evaluate(detector: StopDetector, files: list[Path], slips: int | None = None) -> list[Scored]:
+    """Every item of ``files``; with ``slips``, the copy with a typo or recognition slip in one
+    content word of each utterance (:mod:`vita_e.slips`, this seed)."""
+    from vita_e.slips import with_slips
+
     scored = []
     for path in files:
         for i, (text, is_stop) in enumerate(read_set(path)):
+            if slips is not None:
+                text = with_slips(text, slips)
             v = detector.detect(text)
             scored.append(Scored(str(path), i, text, is_stop, v.stop, v.how, v.why))
     return scored
@@ -97,13 +103,13 @@ def cmd_eval_stops(args: argparse.Namespace) -> int:
     detector = StopDetector.from_files(args.stop_phrases or (),
                                        embedder=None if args.words_only else "minilm")
     started = time.perf_counter()
-    scored = evaluate(detector, files)
+    scored = evaluate(detector, files, args.slips)
     seconds = time.perf_counter() - started
     per_file = {f: summary([s for s in scored if s.file == str(f)]) for f in files}
     total = summary(scored)
     if args.json:
         out: dict[str, Any] = {"vocabulary": list(detector.vocabulary.sources),
-                               "embedding": not args.words_only, "total": total,
+                               "embedding": not args.words_only, "slips": args.slips, "total": total,
                                "files": {str(f): s for f, s in per_file.items()},
                                "ms_per_utterance": 1000 * seconds / max(1, len(scored))}
         if args.errors:
@@ -113,8 +119,9 @@ def cmd_eval_stops(args: argparse.Namespace) -> int:
         json.dump(out, sys.stdout, indent=1)
         print()
         return 0
+    copy = "" if args.slips is None else f"; a slip in each utterance (seed {args.slips})"
     print(f"stop detector ({'words only' if args.words_only else 'words, then meaning'}); "
-          f"vocabulary {', '.join(detector.vocabulary.sources)}")
+          f"vocabulary {', '.join(detector.vocabulary.sources)}{copy}")
     for f, s in per_file.items():
         print(_line(str(f), s))
     print(_line("all", total))
@@ -136,4 +143,7 @@ def register_eval(esub: Any) -> None:
     q.add_argument("--words-only", action="store_true", help="without the embedding (an ablation)")
     q.add_argument("--errors", action="store_true", help="list the missed stops and the false stops")
     q.add_argument("--json", action="store_true", help="per-file numbers and per-item results as JSON")
+    q.add_argument("--slips", type=int, default=None, metavar="SEED",
+                   help="score a copy with a typo or recognition slip in one content word of each "
+                        "utterance ('stahp', 'pick up the cam'), made with this seed")
     q.set_defaults(func=cmd_eval_stops)

@@ -69,7 +69,7 @@ def cmd_eval_controller(args: argparse.Namespace) -> int:
     from vita_e.policy.evaluate import evaluate_controller, format_controller_table
 
     result = evaluate_controller(args.utterances, checkpoint=args.checkpoint, seed=args.seed,
-                                 show_errors=args.errors, progress=not args.quiet)
+                                 show_errors=args.errors, progress=not args.quiet, slips=args.slips)
     if not args.json:
         result.pop("per_item")
     print(json.dumps(result) if args.json else format_controller_table(result))
@@ -165,6 +165,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--json", action="store_true",
                    help="print one JSON object, with every item's outputs and verdicts (per_item)")
     q.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+    q.add_argument("--slips", type=int, default=None, metavar="SEED",
+                   help="score a copy with a typo or recognition slip in one content word of each "
+                        "utterance ('pick up the cam'), made with this seed")
     q.set_defaults(func=cmd_eval_controller)
     q = esub.add_parser("expert", help="closed-loop success in MuJoCo beside the scripted expert")
     q.add_argument("--task", required=True)

@@ -211,16 +211,20 @@ class NearestExemplarBaseline:
 
 
 def evaluate_controller(path: str | Path | None = None, *, checkpoint: str | Path | None = None,
-                        seed: int = 0, show_errors: bool = False, progress: bool = False) -> dict[str, Any]:
+                        seed: int = 0, show_errors: bool = False, progress: bool = False,
+                        slips: int | None = None) -> dict[str, Any]:
     """Score the fine-tuned controller, its text-only ablation and the baseline on every item of
     ``path`` (default: the shipped held-out set). Per category: the accuracy of each system
     (``baseline``, ``text_only``, ``finetuned``), its counts and Wilson 95 % interval; and
-    ``per_item``, every item with each system's output and verdict."""
+    ``per_item``, every item with each system's output and verdict. ``slips``: score the copy
+    of the set with a typo or recognition slip in one content word of each utterance
+    (:mod:`vita_e.slips`, this seed) instead."""
     from vita_e.policy.controller import TorchController
     from vita_e.policy.progress import Progress
     from vita_e.policy.protocols import ControllerInput
     from vita_e.robot.scene import make_scene
     from vita_e.robot.sim import MujocoRobot
+    from vita_e.slips import with_slips
 
     path = DEFAULT_UTTERANCES if path is None else path
     items = load_items(path)
@@ -233,6 +237,8 @@ def evaluate_controller(path: str | Path | None = None, *, checkpoint: str | Pat
     try:
         for i, item in enumerate(items):
             image, reference = render_item(robot, item, item_seed(item, i, seed))
+            if slips is not None:
+                item = item.model_copy(update={"text": with_slips(item.text, slips)})
             blank = np.zeros_like(image)
             outputs = {
                 "baseline": baseline.generate(item.text),
@@ -254,7 +260,7 @@ def evaluate_controller(path: str | Path | None = None, *, checkpoint: str | Pat
         robot.close()
         if bar is not None:
             bar.close()
-    result: dict[str, Any] = {"items": len(items), "file": str(path)}
+    result: dict[str, Any] = {"items": len(items), "file": str(path), "slips": slips}
     for system in SYSTEMS:
         result[system] = {c: _acc(v) for c, v in hits[system].items() if v}
     result["counts"] = {system: {c: [sum(v), len(v)] for c, v in hits[system].items() if v}
@@ -281,7 +287,8 @@ def format_controller_table(result: dict[str, Any]) -> str:
     """Accuracy per category and system, each with its Wilson 95 % interval and counts."""
     names = {"baseline": "baseline (nearest exemplar)", "text_only": "text only (blank image)",
              "finetuned": "fine-tuned"}
-    lines = [f"{result['file']}: {result['items']} items; accuracy [95 % interval] (right/items)",
+    copy = "" if result.get("slips") is None else f", a slip in each utterance (seed {result['slips']})"
+    lines = [f"{result['file']}{copy}: {result['items']} items; accuracy [95 % interval] (right/items)",
              f"{'category':<15}" + "".join(f" {names[s]:>28}" for s in SYSTEMS)]
     for c in CATEGORIES:
         if c not in result["finetuned"]:
