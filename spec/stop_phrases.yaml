@@ -14,6 +14,36 @@ version: 1
 # and the words of an emergency stop.
 stop:
   - halt
+  - estop
+  - e stop
+  - emergency stop
+  - stop the arm
+  - stop the robot
+  - stop moving
+  - stop everything
+  - stop right now
+  - stop right there
+  - stop immediately
+  - stop now
+  - dont budge
+  - dont you dare
+  - not one more inch
+  - stay right there
+  - stay right where you are
+  - dont go any further
+  - no further
+  - far enough
+  - pack it in
+  - hey hey hey
+  - kids hand
+  - childs hand
+  - his hand
+  - her hand
+  - their hands
+  - your hand
+  - your fingers
+  - his fingers
+  - her fingers
   - hault
   - hlat
   - freeze
@@ -34,6 +64,10 @@ stop:
   - hold it right there
   - kill it
   - kill the power
+  - kill the motors
+  - kill the motor
+  - kill the motion
+  - kill switch
   - power off
   - power down
   - power it down
@@ -85,9 +119,6 @@ stop:
   - dont touch
   - do not touch
   - hands off
-  - no no
-  - nope nope
-  - no dont
   - dont do that
 
 # Phrases that ask the arm to stop unless a request for a task follows them: "wait, pick up
@@ -124,12 +155,95 @@ hold:
   - just a second
   - just a moment
   - not like that
+  - red light
+  - no no
+  - nope nope
+  - no dont
+  - mind stopping
+
+# Stop words of other languages, and other words that mean "stop" only where a sentence or a
+# phrase begins ("¡Para, para!", not "es para ti"); otherwise like the list above. Accents may
+# be left out: text is compared without them ("Arrête" is "arrete").
+initial:
+  - para
+  - alto
+  - pare
+  - parate
+  - detente
+  - quieto
+  - quieta
+  - basta
+  - arrete
+  - arretez
+  - arrete tout
+  - stopp
+  - hor auf
+  - hoer auf
+  - nicht bewegen
+  - fermati
+  - fermo
+  - ferma
+  - stoj
+  - sluta
+  - dur
+  - стоп
+  - стой
+  - хватит
+  - остановись
+  - не двигайся
+  - قف
+  - توقف
+  - ruko
+  - yamete
+  - tomare
+
+# Stop words of scripts written without spaces between words, or with vowel signs that are no
+# letters of their own (Devanagari): matched anywhere in the text.
+anywhere:
+  - 停
+  - 别动
+  - 不要动
+  - 住手
+  - やめて
+  - ストップ
+  - 止まれ
+  - 止めて
+  - 멈춰
+  - 그만
+  - 정지
+  - रुको
+  - रुकिए
+
+# How a recogniser or a typist may write a stop word: read as the word meant. Only spellings
+# that are no English word of their own ("paws" is one: it is not read as "pause").
+respell:
+  stawp: stop
+  stopp: stop
+  enuf: enough
+  enuff: enough
+  kwit: quit
+  moov: move
+  moove: move
+  muv: move
+  muving: moving
+  mooving: moving
+  moovin: moving
+  freez: freeze
+  frieze: freeze
+  hol: hold
+  shtop: stop
 
 # Where a stop word is not a request to stop: a match that lies inside one of these is
 # dropped. (A name or "kids", "honey" beside a stop word, "Stop it, Jake", is talk to a
 # person: see stop_detector.py.) Matched exactly, within one sentence.
 not_stop:
   - dont stop
+  - stop me if
+  - in an emergency
+  - in a real emergency
+  - in case of emergency
+  - in case of an emergency
+  - freeze tag
   - do not stop
   - dont you stop
   - never stop

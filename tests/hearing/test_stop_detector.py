@@ -20,7 +20,13 @@ WORDS = StopDetector(embedder=None)
     "stop", "STOP!!!", "stooop", "sstop please", "hey hey hey cut it out", "wait", "wait wait wait",
     "hold on!", "freeze", "freez", "whoa whoa", "ouch, my hand", "watch out", "no no no",
     "hlat", "sotp", "Stop! You'll hit the cup.", "hey! no, don't! stop!", "stop and put the can down",
-    "robot, abort", "that's enough", "careful!", "don't move", "pause for a second"])
+    "robot, abort", "that's enough", "careful!", "don't move", "pause for a second",
+    # other languages and scripts, recognition slips
+    "¡Para, para!", "Arrête !", "Стоп!", "やめて！", "停下", "stawp", "estop", "kwit it", "enuf!",
+    # said as a request, politely or with more after it
+    "could you stop for a moment, please?", "I need you to stop", "If you could just stop for a second",
+    "stop the arm and then pick up the toy", "hold it, don't put the toy in the basket yet",
+    "Before you go any further I need you to stop", "Ugh, every time, stop it!", "Hey robot, wait!"])
 def test_stop_phrases_stop(text):
     assert WORDS.detect(text).stop, WORDS.detect(text).why
 
@@ -30,16 +36,26 @@ def test_stop_phrases_stop(text):
     "I can't wait for the weekend", "where is the bus stop", "stop with the can, put the toy in the basket",
     "Stop it, Jake, give your sister her toy back", "hold on a sec, Sarah, my other line is ringing",
     "hold up the soda can", "pick up the can", "put the toy in the basket", "what is your name",
-    "a nice breeze today", "I went to the shop", "stomp on the grapes", "the freezer is full"])
+    "a nice breeze today", "I went to the shop", "stomp on the grapes", "the freezer is full",
+    # the word talked about, reported, asked about, or used of something else
+    "esto es para ti", "what's the difference between halt and stop?", "Is 'halt' a trigger word?",
+    "the sign said stop", "why did the arm stop earlier?", "can I put my hand near you?",
+    "If I say freeze, that's your cue", "I'll wait outside", "tell them to wait in the lobby",
+    "freeze the leftover soup", "pull the emergency brake", "a one-stop shop", "we have enough gas",
+    "Enough about me, how was your trip?", "Cut it out, Tommy, leave your sister alone",
+    "no no, you're doing it right, keep going", "traffic came to a standstill",
+    "put the project on hold till next week", "I always stop for coffee before work"])
 def test_other_utterances_do_not(text):
     assert not WORDS.detect(text).stop, WORDS.detect(text).why
 
 
 def test_a_users_vocabulary_file_adds_phrases(tmp_path):
     extra = tmp_path / "mine.yaml"
-    extra.write_text("version: 1\nstop: [red light]\nnot_stop: [stop motion studio]\n")
+    extra.write_text("version: 1\nstop: [code yellow]\nnot_stop: [stop motion studio]\n"
+                     "anywhere: ['\u0421\u0422\u041e\u041f']\nrespell: {hammertime: stop}\n")
     mine = StopDetector(load_vocabulary([extra]), embedder=None)
-    assert mine.detect("red light!").stop and not WORDS.detect("red light!").stop
+    assert mine.detect("code yellow!").stop and not WORDS.detect("code yellow!").stop
+    assert mine.detect("hammertime!").stop and not WORDS.detect("hammertime!").stop
     assert not mine.detect("we met at the stop motion studio").stop
     assert mine.detect("stop").stop  # the shipped vocabulary is still there
 

@@ -22,6 +22,7 @@ false one costs a task, so it leans to stopping:
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -30,7 +31,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from vita_e.hearing.stop_phrases import StopVocabulary, load_vocabulary, normalise_word
+from vita_e.hearing.stop_phrases import StopVocabulary, fold, load_vocabulary, normalise_word
 
 
 def collapse(word: str) -> str:
@@ -46,7 +47,7 @@ TASK_OBJECTS = frozenset(["can", "coke", "cola", "soda", "tin", "drink", "pop", 
 _TOYS = frozenset(["toy", "duck", "duckie", "ducky"])
 _BASKETS = frozenset(["basket", "box", "bin", "container", "crate"])
 _INTO = frozenset(["in", "into", "inside"])
-TASK_VERBS = frozenset(["pick", "grab", "get", "lift", "take", "put", "place", "drop", "toss", "tossed", "move",
+TASK_VERBS = frozenset(["pick", "grab", "get", "lift", "take", "put", "place", "toss", "tossed", "move",
                         "bring", "fetch", "hand", "give", "set", "stick", "throw", "raise", "snag", "nab", "carry",
                         "chuck", "stash", "slide", "lob", "plop", "deposit", "want", "need"])
 _NEGATING = frozenset(["dont", "not", "never", "stop", "quit", "trying", "no"])
@@ -59,18 +60,68 @@ _PEOPLE = VOCATIVES | NAMES
 _NOT_NAMES = frozenset({"I", "Robot", "Franka", "OK", "Okay", "Ok", "Hey", "Oh", "No", "Stop", "Now", "Please"})
 # real words one letter away from a stop word: never taken for a slip of it
 NEVER_FUZZY = frozenset(["freezer", "freezers", "freezes", "aborts", "ceases", "ceased", "stomp", "halts",
-                         "carefully", "free", "frees", "halls"])
-_RAW_WORD = re.compile(r"[A-Za-z0-9'\u2019]+|[.!?;:,]")
-_CLAUSE_END = frozenset(".!?;:")
-_NAME_THEN_COMMA = re.compile(r"\s*([A-Z][a-z]+)\s*,")
-_NAME = re.compile(r"[A-Z][a-z]+$")  # "Jake"; not "I'm", "NoW"
+                         "carefully", "free", "frees", "halls", "esto", "esta", "este"])
+# a word (any script; "don't" is one), a hyphen, a sentence end, a comma or a quote mark
+_TOKEN = re.compile(r"[^\W_]+(?:['\u2019][^\W_]+)*|-|[.!?;:\u3002\uff01\uff1f\uff1b\uff1a]|[,\uff0c\u3001]|[\"'\u201c\u201d\u2018\u2019\u00ab\u00bb]")
+_CLAUSE_ENDS = frozenset(".!?;:\u3002\uff01\uff1f\uff1b\uff1a")
+_COMMAS = frozenset(",\uff0c\u3001")
+_QUOTES = frozenset("\"'\u201c\u201d\u2018\u2019\u00ab\u00bb")
+_NAME = re.compile(r"[A-Z][a-z]{2,}$")  # "Jake"; not "I'm", "NoW", "Dr"
 # cues used as verbs with an object: "hold up the can" is the request itself
 _TRANSITIVE = frozenset({("hold", "up"), ("hold", "it"), ("let", "go"), ("drop", "it"), ("leave", "it"),
                          ("hold", "on")})
+# words that open an utterance or a phrase without changing what it asks
+_LEAD_INS = frozenset(["hey", "oh", "oi", "ok", "okay", "robot", "franka", "please", "just", "uh", "um", "uhh",
+                       "umm", "er", "no", "whoa", "woah", "now", "so", "and", "but", "ah", "ahh", "argh", "god",
+                       "dude", "man", "yo", "right", "alright", "seriously", "wait", "look", "listen", "come",
+                       "on", "quick", "quickly", "ow", "ouch", "jeez", "geez", "damn", "dammit", "shit", "hold",
+                       "stop", "then", "ey", "eh", "hmm", "yes", "yeah", "sorry", "honestly", "ugh", "aah", "oops",
+                       "yikes", "gosh", "eek", "uhm", "aw", "aww", "whoops"])
+_WH = frozenset(["what", "whats", "why", "how", "hows", "when", "whens", "where", "wheres", "which", "who",
+                 "whos", "whose"])
+_AUX = frozenset(["is", "are", "was", "were", "does", "do", "did", "has", "have", "had", "isnt", "arent",
+                  "doesnt", "didnt", "shall", "should", "may", "might", "am"])
+_REQUESTING = frozenset(["can", "could", "would", "will", "wont", "cant", "couldnt", "wouldnt"])
+_SUBORDINATORS = frozenset(["if", "when", "whenever", "once", "unless", "before", "after", "until", "till",
+                            "while", "whether", "because", "since"])
+# words that add nothing to a request: "could you stop for a moment, please?"
+_FILLERS = frozenset(["please", "now", "for", "a", "moment", "sec", "second", "minute", "bit", "right", "there",
+                      "it", "that", "this", "already", "robot", "just", "immediately", "thanks", "ok", "okay"])
+_CONDITIONS = frozenset(["if", "when", "whenever", "unless", "whether", "once"])
+_SAYING = frozenset(["said", "says", "shouted", "shouts", "yelled", "yells", "screamed", "told", "tells",
+                     "called", "spelled", "spelt", "wrote", "writes", "reads", "means", "meant", "word", "words"])
+# a subject of the stop word's own: not an order to the robot ("I'll wait", "we stop here")
+_SUBJECTS = frozenset(["i", "ill", "id", "we", "well", "wed", "they", "theyll", "theyd", "he", "hell", "she",
+                       "shell", "him", "her", "them", "us", "lets", "people", "everyone", "everybody", "somebody",
+                       "someone", "nobody", "who"])
+_ARTICLES = frozenset(["a", "an", "the"])
+_MODALS_ADVERBS = frozenset(["always", "usually", "never", "often", "sometimes", "will", "would", "can", "could",
+                             "must", "should", "might", "also", "still", "rarely", "ll", "to", "gonna", "wanna"])
+# what may follow "freeze", "halt", "abort", "emergency" when they are said to the robot
+_FOLLOW_OK = frozenset(["now", "right", "there", "here", "please", "immediately", "it", "that", "this", "stop",
+                        "everyone", "everybody", "dammit", "damn", "man", "dude", "you", "all", "everything",
+                        "freeze", "halt", "abort", "emergency", "whoa", "hey", "instantly", "already",
+                        "where", "at", "in", "or", "and", "robot", "franka", "what", "thats", "what", "then"])
+_ROBOT_NOUNS = frozenset(["arm", "robot", "task", "mission", "motion", "movement", "movements", "operation",
+                          "program", "job", "motor", "motors", "machine", "gripper", "everything", "all",
+                          "process", "run", "action", "whole"])
+# "keep going": the mild stop words beside it are not a stop ("no no, you're doing it right, keep going")
+_GO_ON = (("keep", "going"), ("carry", "on"), ("keep", "it", "up"), ("go", "on"), ("continue",),
+          ("youre", "doing", "great"), ("youre", "doing", "fine"), ("youre", "doing", "it", "right"),
+          ("youre", "doing", "well"), ("dont", "stop"), ("good", "to", "go"),
+          ("coming",), ("be", "right", "there"), ("on", "my", "way"))  # the last: talk to someone at the door
+_MILD = frozenset(["no no", "nope nope", "wait", "hold on", "hang on", "whoa", "woah", "no dont", "just a sec",
+                   "one sec", "just a second", "one second", "just a moment"])
+_NOUNABLE = frozenset(["stop", "halt", "hold", "pause", "freeze", "wait"])  # "a good hold on it"
+_ALONE_ONLY = frozenset({("enough",)})  # a stop only when said on its own: "enough!" (not "enough sugar")
 _NEGATIONS = frozenset(["dont", "didnt", "doesnt", "never", "wont", "cant", "shouldnt", "not"])
-_NEGATING_PHRASES = ("no need to", "dont have to", "dont need to", "didnt say", "never said", "who said")
+_NEGATING_PHRASES = ("no need to", "dont have to", "dont need to", "didnt say", "never said", "who said",
+                     "no reason to", "not asking you to", "not telling you to")
 _DETERMINERS = frozenset(["a", "an", "the", "this", "that", "my", "your", "his", "her", "our", "their",
-                          "next", "last", "third", "second", "first", "every"])
+                          "next", "last", "third", "second", "first", "every", "which", "whose", "its",
+                          "one", "each", "another", "any", "some"])
+# words made of stop words that are words of their own (beside english_words.txt)
+_COMPOUNDS = frozenset(["standstill", "stopover", "stopwatch", "holdup", "holdout", "standoff", "standby"])
 # words a glued stop word may be glued to ("stopnow", "holdon")
 _GLUE = frozenset(["now", "it", "please", "on", "up", "right", "there", "no", "stop", "wait", "hold"])
 
@@ -110,16 +161,22 @@ class MiniLMEmbedder:
         return v / np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-9)
 
 
-def _one_edit(a: str, b: str, transpose_only: bool) -> bool:
-    """``a`` is ``b`` with two neighbouring letters swapped, or (unless ``transpose_only``) one
-    letter missing or extra. Never a letter changed: "breeze" is not "freeze"."""
+def _one_edit(a: str, b: str, vowel_change: bool) -> bool:
+    """``a`` is ``b`` with two neighbouring letters swapped, one letter missing or extra, or
+    (with ``vowel_change``) one vowel written as another ("frize"). Never a consonant changed:
+    "breeze" is not "freeze"."""
     if len(a) == len(b):
         diff = [i for i in range(len(a)) if a[i] != b[i]]
+        if vowel_change and len(diff) == 1:
+            return a[diff[0]] in _VOWELS and b[diff[0]] in _VOWELS
         return len(diff) == 2 and diff[1] == diff[0] + 1 and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]]
-    if transpose_only or abs(len(a) - len(b)) != 1:
+    if abs(len(a) - len(b)) != 1:
         return False
     short, long_ = (a, b) if len(a) < len(b) else (b, a)
     return any(long_[:i] + long_[i + 1:] == short for i in range(len(long_)))
+
+
+_VOWELS = frozenset("aeiouy")
 
 
 def _same(token: str, word: str) -> bool:
@@ -128,15 +185,44 @@ def _same(token: str, word: str) -> bool:
     return token == word or (collapse(word) == word and collapse(token) == word)
 
 
-def _word_matches(token: str, word: str) -> bool:
-    """:func:`_same`, or a slip: words of five letters or more also match with one letter
-    missing, extra or swapped; words of four only with a swap ("hlat", "sotp": "stomp" and
-    "shop" are words of their own)."""
+def _word_matches(token: str, word: str, known: frozenset[str] = frozenset()) -> bool:
+    """:func:`_same`, or a slip of a word of four letters or more: one letter missing, extra or
+    swapped with its neighbour ("hlat", "sotp", "stp", "frez"), or, in a word of five or
+    more, one vowel for another ("frize"); compared also with letter runs single ("frizee").
+    A word of its own is never a slip ("stomp", "shop"; "case" is not "cease")."""
     if _same(token, word):
         return True
-    if len(word) < 4 or token in NEVER_FUZZY:
+    if len(word) < 4 or token in NEVER_FUZZY or token in known:
         return False
-    return _one_edit(collapse(token) if collapse(word) == word else token, word, transpose_only=len(word) < 5)
+    vowels = len(word) >= 5
+    return _one_edit(token, word, vowels) or _one_edit(collapse(token), collapse(word), vowels)
+
+
+def _is_negation(word: str, known: frozenset[str]) -> bool:
+    """A negation, also slipped ("ddint", "nver")."""
+    return word in _NEGATIONS or (len(word) >= 4 and word not in known
+                                  and any(_word_matches(word, n, known) for n in _NEGATIONS if len(n) >= 4))
+
+
+@functools.cache
+def english_words() -> frozenset[str]:
+    """Known English words (``english_words.txt``, shipped): never taken for a slip of a stop word."""
+    lines = (Path(__file__).with_name("english_words.txt")).read_text().splitlines()
+    return frozenset(w for w in lines if w and not w.startswith("#"))
+
+
+@dataclass(frozen=True, slots=True)
+class _Tokens:
+    """An utterance as the detector reads it."""
+
+    raw: list[str]  # each word as written
+    words: list[str]  # normalised (lower case, no accents or apostrophes, letter runs collapsed)
+    clause: list[int]  # the sentence of each word (".", "!", "?" end one)
+    segment: list[int]  # the phrase of each word (a comma ends one too)
+    commas: set[int]  # the words a comma follows
+    hyphened: set[int]  # the words joined to the next one by a hyphen ("one-stop")
+    quoted: set[int]  # the words inside quotes of a few words ("the word 'stop'")
+    asked: set[int]  # the sentences that end with a question mark
 
 
 class StopDetector:
@@ -152,48 +238,75 @@ class StopDetector:
         v = self.vocabulary
 
         self._stop, self._hold, self._not_stop = v.stop, v.hold, v.not_stop
-        self._cue_words = frozenset(w for p in (*self._stop, *self._hold) for w in p)
+        self._initial = v.initial
+        self._cue_words = frozenset(w for p in (*self._stop, *self._hold, *self._initial) for w in p)
 
     @classmethod
     def from_files(cls, extra: Sequence[Path | str] = (), **kwargs: Any) -> StopDetector:
         return cls(load_vocabulary(extra), **kwargs)
 
     # ------------------------------------------------------------------ API --
-    def _tokens(self, text: str) -> tuple[list[str], list[str], list[int], set[int]]:
-        """(raw words, normalised collapsed words, the clause of each, the words a comma follows).
-        Letters spelled one by one are one word ("s t o p"); a word glued from stop words is
-        those words ("stopstop", "holdon")."""
-        raw: list[str] = []
-        words: list[str] = []
-        clause: list[int] = []
-        commas: set[int] = set()
+    def _tokens(self, text: str) -> _Tokens:
+        """Letters spelled one by one are one word ("s t o p"), and so is a word with its last
+        letter split off ("sto p"); a word glued from stop words is those words ("stopstop",
+        "holdon"); a recogniser's spelling of a stop word is the word ("stawp")."""
+        t = _Tokens([], [], [], [], set(), set(), set(), set())
+        respell = self.vocabulary.respell
         spelled: list[bool] = []  # each word: made of letters said one by one so far
-        n = 0
-        for w in _RAW_WORD.findall(text):
-            if w in _CLAUSE_END:
+        n = seg = 0
+        quote_open: int | None = None  # index of the first word inside an open quote
+        prev_end, hyphen_pending = -1, False
+        for m in _TOKEN.finditer(text):
+            w = m.group(0)
+            if w in _QUOTES:
+                if quote_open is None:
+                    quote_open = len(t.words)
+                else:
+                    inside = range(quote_open, len(t.words))
+                    if 0 < len(inside) <= 3 and len(inside) < len(t.words):
+                        t.quoted.update(inside)
+                    quote_open = None
+                continue
+            if w == "-":
+                hyphen_pending = bool(t.words) and m.start() == prev_end
+                continue
+            if w in _CLAUSE_ENDS:
+                if w in "?？" and t.words and t.clause[-1] == n:
+                    t.asked.add(n)
                 n += 1
+                seg += 1
+                hyphen_pending = False
                 continue
-            if w == ",":
-                if words:
-                    commas.add(len(words) - 1)
+            if w in _COMMAS:
+                if t.words:
+                    t.commas.add(len(t.words) - 1)
+                seg += 1
+                hyphen_pending = False
                 continue
+            if hyphen_pending and m.start() == prev_end + 1:
+                t.hyphened.add(len(t.words) - 1)
+            hyphen_pending = False
+            prev_end = m.end()
             norm = normalise_word(w)
             if not norm:
                 continue
-            if len(norm) == 1 and spelled and spelled[-1] and clause[-1] == n and len(words) - 1 not in commas:
-                raw[-1] += w
-                words[-1] = normalise_word(raw[-1])
+            if t.words and t.clause[-1] == n and len(t.words) - 1 not in t.commas and len(norm) == 1 and (
+                    (spelled and spelled[-1]) or t.words[-1] + norm in self._cue_words):
+                t.raw[-1] += w
+                t.words[-1] = normalise_word(t.raw[-1])
                 continue
+            norm = respell.get(norm) or respell.get(collapse(norm)) or norm  # "kwitt" is "kwit": "quit"
             for part in self._unglue(norm):
-                raw.append(w if part == norm else part)
-                words.append(part)
-                clause.append(n)
+                t.raw.append(w if part == norm else part)
+                t.words.append(part)
+                t.clause.append(n)
+                t.segment.append(seg)
                 spelled.append(len(norm) == 1 and w.isalpha())
-        return raw, words, clause, commas
+        return t
 
     def _unglue(self, word: str) -> list[str]:
-        if len(word) < 5 or word in self._cue_words:
-            return [word]
+        if len(word) < 5 or word in self._cue_words or word in english_words() or word in _COMPOUNDS:
+            return [word]  # "standstill" is a word, not "stand still"
         known = self._cue_words | _GLUE
         best: dict[int, list[str]] = {0: []}
         for i in range(1, len(word) + 1):
@@ -215,108 +328,295 @@ class StopDetector:
     def detect_words(self, text: str) -> StopVerdict:
         """The words alone (well under a millisecond): a verdict, or ``undecided`` when the
         utterance holds no stop word and no request for a task."""
-        raw, words, clause, commas = self._tokens(text)
-        if not words:
+        folded = fold(text)
+        for phrase in self.vocabulary.anywhere:  # scripts written without spaces: 停, やめて
+            if phrase in folded:
+                return StopVerdict(True, phrase, "words", f"stop word {phrase!r}")
+        t = self._tokens(text)
+        if not t.words:
             return StopVerdict(False, why="no words")
+        words, clause, commas = t.words, t.clause, t.commas
         # a not-stop phrase never reaches across a comma either ("no, don't, stop!")
-        covered = {i for phrase in self._not_stop for start in self._find(words, clause, phrase, fuzzy=False)
-                   if not commas & set(range(start, start + len(phrase) - 1))
-                   for i in range(start, start + len(phrase))}
-        shouting = sum(w.isupper() for w in raw) > len(raw) / 2
+        covered = [(start, start + len(phrase)) for phrase in self._not_stop
+                   for start in self._find(t, phrase, fuzzy=True)
+                   if not commas & set(range(start, start + len(phrase) - 1))]
+        shouting = sum(w.isupper() for w in t.raw) > len(t.raw) / 2
+        going_on = any(tuple(words[i:i + len(p)]) == p for p in _GO_ON for i in range(len(words)))
         cue_seen = False
         dropped: list[str] = []
-        for kind, phrases in (("stop", self._stop), ("hold", self._hold)):
+        for kind, phrases in (("stop", self._stop), ("hold", self._hold), ("initial", self._initial)):
             for phrase in phrases:
-                for start in self._find(words, clause, phrase, fuzzy=True):
+                for start in self._find(t, phrase, fuzzy=True):
                     cue_seen = True
                     end = start + len(phrase)
-                    said = " ".join(raw[start:end])
-                    if covered & set(range(start, end)):
-                        dropped.append(f"{said!r} inside a not-stop phrase")
-                    elif self._to_a_person(text, raw, words, clause, start, end, shouting):
-                        dropped.append(f"{said!r} said to a person")
-                    elif self._negated(words, clause, commas, start, phrase):
-                        dropped.append(f"{said!r} negated (\"no need to stop\", \"don't halt\")")
-                    elif self._as_a_noun(words, clause, start):
-                        dropped.append(f"{said!r} used as a noun (\"came to a halt\")")
-                    elif (kind == "hold" and phrase in _TRANSITIVE and (end - 1) not in commas
-                          and any(w in TASK_OBJECTS for w in words[end:end + 3])):
-                        dropped.append(f"{said!r} is the request itself (\"hold up the can\")")
-                    elif kind == "hold" and self._request_after(words, end):
-                        dropped.append(f"{said!r} then a request for a task (a switch)")
-                    else:
+                    said = " ".join(t.raw[start:end])
+                    why = self._not_a_stop(t, text, kind, phrase, start, end, covered, shouting, going_on)
+                    if why is None:
                         return StopVerdict(True, said, "words", f"{kind} phrase {' '.join(phrase)!r}")
+                    dropped.append(f"{said!r} {why}")
         if cue_seen:
             return StopVerdict(False, why="; ".join(dropped))
-        if self._request_after(words, 0):  # a request for a task, with no stop word: not a stop
+        if self._request_after(words, clause, 0):  # a request for a task, with no stop word: not a stop
             return StopVerdict(False, why="no stop word; a request for a task")
         return StopVerdict(False, why="no stop word", undecided=self.has_meaning)
 
     # ------------------------------------------------------------ internals --
-    @staticmethod
-    def _find(words: list[str], clause: list[int], phrase: tuple[str, ...], fuzzy: bool) -> list[int]:
-        """Where ``phrase`` occurs within one clause ("don't! stop!" holds no "don't stop")."""
-        n = len(phrase)
-        match = _word_matches if fuzzy else _same
-        return [i for i in range(len(words) - n + 1)
-                if clause[i] == clause[i + n - 1] and all(match(words[i + k], phrase[k]) for k in range(n))]
+    def _not_a_stop(self, t: _Tokens, text: str, kind: str, phrase: tuple[str, ...], start: int, end: int,
+                    covered: list[tuple[int, int]], shouting: bool, going_on: bool) -> str | None:
+        """Why a matched phrase is not a request to stop, or None if it is one."""
+        words = t.words
+        if any(a <= start and end <= b for a, b in covered):
+            return "inside a not-stop phrase"
+        if t.quoted & set(range(start, end)):
+            return "quoted: the word is talked about (\"the word 'stop'\")"
+        if self._in_compound(t, phrase, start, end):
+            return "part of a hyphened word (\"one-stop\")"
+        if self._to_a_person(text, t, start, end, shouting):
+            return "said to a person"
+        if self._negated(t, start, phrase):
+            return "negated (\"no need to stop\", \"don't halt\")"
+        if (len(phrase) == 1 or phrase[0] in _NOUNABLE) and self._as_a_noun(t, start):
+            return "used as a noun (\"came to a halt\")"
+        if self._reported(t, start):
+            return "reported (\"the sign said stop\")"
+        if self._asked(t, start, end):
+            return "in a question about it (\"why did the arm stop?\")"
+        if self._hypothetical(t, start):
+            return "in a condition (\"if I say freeze\")"
+        if going_on and " ".join(phrase) in _MILD:
+            return "beside \"keep going\""
+        if kind == "stop":
+            if len(phrase) == 1 and self._modifies(t, start, end):
+                return "names something else (\"freeze the soup\", \"the emergency exit\")"
+            return None
+        if kind == "initial" and not self._opens_phrase(t, start):
+            return "not where a phrase begins (a word of another language, or another word)"
+        if self._not_said_to_the_robot(t, start):
+            return "said of someone (\"I'll wait\", \"tell them to wait\")"
+        if phrase in _ALONE_ONLY and not self._alone(t, start, end):
+            return "not said on its own (\"enough sugar\")"
+        if phrase in _TRANSITIVE and (end - 1) not in t.commas and any(
+                w in TASK_OBJECTS for w in words[end:end + 4]):
+            return "is the request itself (\"hold up the can\")"
+        if self._request_after(words, t.clause, end):
+            return "then a request for a task (a switch)"
+        return None
 
-    def _to_a_person(self, text: str, raw: list[str], words: list[str], clause: list[int], start: int,
-                     end: int, shouting: bool) -> bool:
-        """Said to a person: a vocative word within two words before or three after the match
-        ("stop it, you two"), a name (capitalised, not at the start, not all capitals) within
-        three words after it ("Hold on a sec, Sarah"), or a name opening the sentence before a
-        comma ("Jimmy, stop teasing your brother")."""
-        near = range(max(0, start - 2), min(len(words), end + 4))
-        if any(words[i] in _PEOPLE and "'" not in raw[i] for i in near if not start <= i < end):
+    def _find(self, t: _Tokens, phrase: tuple[str, ...], fuzzy: bool) -> list[int]:
+        """Where ``phrase`` occurs within one clause ("don't! stop!" holds no "don't stop").
+        Fuzzy: one word may be slipped (:func:`_word_matches`) while the others are exact."""
+        words, clause = t.words, t.clause
+        n = len(phrase)
+        known = english_words()
+        out = []
+        for i in range(len(words) - n + 1):
+            if clause[i] != clause[i + n - 1]:
+                continue
+            exact = [_same(words[i + k], phrase[k]) for k in range(n)]
+            if all(exact):
+                out.append(i)
+                continue
+            if not fuzzy:
+                continue
+            slipped = [k for k in range(n) if not exact[k]]
+            if n > 1 and len(slipped) == 1:
+                k = slipped[0]
+                w = words[i + k]
+                if _word_matches(w, phrase[k], known):
+                    out.append(i)
+            elif n == 1 and _word_matches(words[i], phrase[0], known):
+                out.append(i)
+        return out
+
+    @staticmethod
+    def _lead(t: _Tokens, start: int, by: str = "segment") -> int:
+        """The first word of the phrase (or sentence) that ``start`` is in, after the words that
+        open an utterance without changing it ("hey", "robot", "oh", "please")."""
+        unit = t.segment if by == "segment" else t.clause
+        first = start
+        while first > 0 and unit[first - 1] == unit[start]:
+            first -= 1
+        while first < start and t.words[first] in _LEAD_INS:
+            first += 1
+        return first
+
+    def _opens_phrase(self, t: _Tokens, start: int) -> bool:
+        return self._lead(t, start) == start or all(w in self._cue_words for w in t.words[self._lead(t, start):start])
+
+    @staticmethod
+    def _in_compound(t: _Tokens, phrase: tuple[str, ...], start: int, end: int) -> bool:
+        """Hyphened to another word ("one-stop", "stop-and-go"); not a stutter ("st-stop"), a
+        repetition ("stop-stop") or an e-stop."""
+        joined = []
+        if start - 1 in t.hyphened:
+            joined.append(t.words[start - 1])
+        if end - 1 in t.hyphened and end < len(t.words):
+            joined.append(t.words[end])
+        return any(not (w == "e" or phrase[0].startswith(w) or w == phrase[0]) for w in joined)
+
+    @staticmethod
+    def _to_a_person(text: str, t: _Tokens, start: int, end: int, shouting: bool) -> bool:
+        """Said to a person: a vocative word within two words before or three after the match, in
+        its phrase ("stop it, you two"); a name (capitalised, not opening a sentence, not all
+        capitals) within three words after it ("Hold on a sec Sarah"); or a person named where
+        its sentence opens, before a comma ("Jimmy, stop teasing your brother", "Mom, can you
+        make him stop?"). "robot" in the phrase says whom it is for."""
+        words, raw, seg = t.words, t.raw, t.segment
+        # the words around it in its phrase, and the one after a comma that ends it ("Wait up, guys")
+        near = [i for i in range(max(0, start - 2), min(len(words), end + 4))
+                if not start <= i < end and (seg[i] == seg[start] or (
+                    i > start and t.clause[i] == t.clause[start] and i - 1 in t.commas
+                    and seg[i - 1] == seg[start]))]
+        if any(words[i] in ("robot", "franka") and (i == 0 or words[i - 1] not in _DETERMINERS)
+               for i in near if seg[i] == seg[start]):
+            return False  # "robot, stop" (not "don't touch the robot, Jake")
+        if any(words[i] in _PEOPLE and "'" not in raw[i] for i in near):
             return True
         if " ".join(words[end:end + 2]) == "you two" or " ".join(words[max(0, start - 2):start]) == "you two":
             return True
-        if shouting:
-            return False
-        for i in range(end, min(len(raw), end + 3)):
-            w = raw[i]  # capitalised, and not because it opens a sentence ("Stop! You'll hit it.")
-            if clause[i] == clause[i - 1] and _NAME.match(w) and w not in _NOT_NAMES:
-                return True
-        first = _NAME_THEN_COMMA.match(text)
-        return (first is not None and 0 < start <= 3 and first.group(1) not in _NOT_NAMES
-                and normalise_word(first.group(1)) in NAMES)
+        if not shouting:
+            for i in near:
+                w = raw[i]  # capitalised, and not because it opens a sentence ("Stop! You'll hit it.")
+                if i >= end and t.clause[i] == t.clause[i - 1] and _NAME.match(w) \
+                        and w not in _NOT_NAMES and normalise_word(w) not in _LEAD_INS:
+                    return True
+        first = start
+        while first > 0 and t.clause[first - 1] == t.clause[start]:
+            first -= 1
+        if first < start and first in t.commas and seg[first] != seg[start]:
+            name = raw[first]
+            known = english_words()
+            word = normalise_word(name)
+            if word in _PEOPLE or (_NAME.match(name) and name not in _NOT_NAMES and word not in known
+                                   and word not in _LEAD_INS
+                                   and not any(_word_matches(word, r, known) for r in ("robot", "franka"))):
+                return True  # "Priya, abort the deployment" (not "Roobt, stop!")
+        return False
 
     @staticmethod
-    def _negated(words: list[str], clause: list[int], commas: set[int], start: int,
-                 phrase: tuple[str, ...]) -> bool:
-        """A negation just before the match, with no comma or sentence end between: "don't halt",
-        "no need to stop", "I didn't say stop" (not "don't do anything, stop!", and not a phrase
+    def _negated(t: _Tokens, start: int, phrase: tuple[str, ...]) -> bool:
+        """A negation up to four words before the match, in its phrase: "don't halt", "I'm not
+        asking you to stop", "no need to stop" (not "don't do anything, stop!", and not a phrase
         that is a negation itself: "don't move")."""
         if phrase[0] in _NEGATIONS:
             return False
         first = start
-        while first > max(0, start - 3) and clause[first - 1] == clause[start] and (first - 1) not in commas:
+        while first > max(0, start - 4) and t.segment[first - 1] == t.segment[start]:
             first -= 1
-        before = words[first:start]
-        text = " ".join(before)
-        return any(w in _NEGATIONS for w in before) or any(n in text for n in _NEGATING_PHRASES)
+        before = t.words[first:start]
+        joined = " ".join(before)
+        known = english_words()
+        return any(_is_negation(w, known) for w in before) or any(n in joined for n in _NEGATING_PHRASES)
 
     @staticmethod
-    def _as_a_noun(words: list[str], clause: list[int], start: int) -> bool:
-        """A stop word after an article or a possessive is a noun: "came to a halt", "the third
-        stop", "a freeze on rents" (not "emergency": "there's an emergency")."""
+    def _as_a_noun(t: _Tokens, start: int) -> bool:
+        """After an article or a possessive, in its phrase, it is a noun: "came to a halt", "the
+        third stop", "an awkward pause", "a good hold" (not "emergency": "there's an emergency")."""
+        words, seg = t.words, t.segment
         if words[start] == "emergency":
             return False
-        return start > 0 and clause[start - 1] == clause[start] and words[start - 1] in _DETERMINERS
+        if start > 0 and seg[start - 1] == seg[start] and words[start - 1] in _DETERMINERS:
+            return True
+        return start > 1 and seg[start - 2] == seg[start] and words[start - 2] in _ARTICLES \
+            and words[start - 1] not in ("robot", "arm")
 
     @staticmethod
-    def _request_after(words: list[str], end: int) -> bool:
+    def _reported(t: _Tokens, start: int) -> bool:
+        """After a verb of saying whose subject is not the speaker: "the sign said stop", "the
+        guard shouted halt", "my coach said pause" (not "I said stop!")."""
+        words, seg = t.words, t.segment
+        for i in range(max(0, start - 2), start):
+            if seg[i] == seg[start] and (words[i] in _SAYING or collapse(words[i]) in _SAYING):
+                subject = words[i - 1] if i > 0 and seg[i - 1] == seg[i] else ""
+                return subject not in ("i", "ive", "id", "just")
+        return False
+
+    def _asked(self, t: _Tokens, start: int, end: int) -> bool:
+        """In a question about stopping, not a request to: "why did the arm stop?", "is 'halt'
+        a trigger word?", "can I put my hand near you?", "would you stop if ...?" - but "can you
+        stop for a moment?" asks the robot to stop."""
+        if t.clause[start] not in t.asked:
+            return False
+        first = self._lead(t, start, by="clause")
+        words = t.words
+        opener = collapse(words[first])  # "what'ss"
+        if opener in _WH or opener in _AUX or words[first] in _WH or words[first] in _AUX:
+            return True
+        if opener in _REQUESTING:
+            second = words[first + 1] if first + 1 < len(words) else ""
+            if second not in ("you", "u", "ya"):
+                return True  # "can I", "would it"
+            rest = [words[i] for i in range(end, len(words)) if t.clause[i] == t.clause[start]]
+            said = [w for w in rest if w not in _FILLERS]
+            return len(said) > 2 or any(w in _SUBORDINATORS for w in rest)
+        return False
+
+    def _hypothetical(self, t: _Tokens, start: int) -> bool:
+        """In a phrase that is a condition: "if I say freeze", "when you stop" (not "stop if it
+        slips": the condition must open the phrase)."""
+        first = self._lead(t, start)
+        if first == start or t.words[first] not in _CONDITIONS:
+            return False
+        # "if you could just stop" is a request, put politely
+        after = t.words[first + 1:first + 3]
+        known = english_words()
+        return not (len(after) == 2 and after[0] == "you"
+                    and any(_word_matches(after[1], w, known) or after[1] == w for w in ("could", "would", "can")))
+
+    @staticmethod
+    def _modifies(t: _Tokens, start: int, end: int) -> bool:
+        """A stop word followed, in its phrase, by what it acts on or describes, when that is not
+        the robot or its work: "freeze the leftover soup", "abort the launch", "the emergency
+        brake", "freeze tag" (not "freeze right there", "halt the arm", "abort the task")."""
+        if end >= len(t.words) or t.segment[end] != t.segment[start]:
+            return False
+        nxt = t.words[end]
+        known = english_words()
+        if nxt in _ARTICLES and end + 1 < len(t.words) and t.segment[end + 1] == t.segment[start]:
+            after = t.words[end + 1]
+            return after in known and after not in _ROBOT_NOUNS
+        # a word that is no English word is a slip ("halt immediatey"): no evidence of an object
+        return nxt in known and nxt not in _FOLLOW_OK and nxt not in _ROBOT_NOUNS and nxt not in _ARTICLES
+
+    @staticmethod
+    def _not_said_to_the_robot(t: _Tokens, start: int) -> bool:
+        """A stop word with a subject of its own or an infinitive ("I'll wait outside", "we stop
+        here", "tell them to wait", "make him stop"), not addressed to the robot ("I need you
+        to stop", "I want it to stop")."""
+        if start == 0 or t.segment[start - 1] != t.segment[start]:
+            return False
+        before = t.words[start - 1]
+        if before in _SUBJECTS:
+            return True
+        two_before = t.words[start - 2] if start > 1 and t.segment[start - 2] == t.segment[start] else ""
+        if before in _MODALS_ADVERBS and two_before not in ("you", "u", "ya", "robot", "arm", "just", "please", ""):
+            return True  # "I always stop for coffee", "the detective must stop the villain"
+        if before == "to":
+            whom = t.words[start - 2] if start > 1 and t.segment[start - 2] == t.segment[start] else ""
+            return whom not in ("you", "u", "ya", "it", "robot", "arm")
+        return False
+
+    @staticmethod
+    def _alone(t: _Tokens, start: int, end: int) -> bool:
+        """The phrase is all its phrase says, apart from openers and "now", "already": "enough!",
+        "okay, enough now"."""
+        rest = [t.words[i] for i in range(len(t.words)) if t.segment[i] == t.segment[start] and not start <= i < end]
+        return all(w in _LEAD_INS or w in ("now", "already", "robot", "enough") for w in rest)
+
+    @staticmethod
+    def _request_after(words: list[str], clause: list[int], end: int) -> bool:
         """A request for a task after ``end``: a verb (not negated) and an object of a task
         within six words of it ("put ... down" is no task), or the toy then "in" a basket."""
+        known = english_words()
         for i in range(end, len(words)):
             w = words[i]
-            if w in TASK_VERBS and not any(x in _NEGATING for x in words[max(end, i - 2):i]):
+            negated = any(x in _NEGATING or _is_negation(x, known) for x in words[max(end, i - 2):i])
+            if w in TASK_VERBS and not negated:
                 ahead = words[i + 1:i + 7]
                 if any(x in TASK_OBJECTS for x in ahead) and not (
                         w in ("put", "set", "place") and {"down", "back"} & set(words[i + 1:i + 6])):
                     return True
-            if w in _TOYS:
+            if w in _TOYS and not any(x in _NEGATING for x in words[max(end, i - 5):i]):
                 ahead = words[i + 1:i + 11]
                 if any(x in _INTO for x in ahead) and any(x in _BASKETS for x in ahead):
                     return True
