@@ -34,6 +34,7 @@ import numpy as np
 from vita_e.hearing.stop_phrases import StopVocabulary, fold, load_vocabulary, normalise_word
 
 
+@functools.lru_cache(maxsize=16384)
 def collapse(word: str) -> str:
     """Every run of one letter as one letter: "stooppp", "sstop" and "stop" all read "stop"."""
     return re.sub(r"(.)\1+", r"\1", word)
@@ -185,6 +186,7 @@ def _same(token: str, word: str) -> bool:
     return token == word or (collapse(word) == word and collapse(token) == word)
 
 
+@functools.lru_cache(maxsize=65536)  # the same words meet the same phrases, utterance after utterance
 def _word_matches(token: str, word: str, known: frozenset[str] = frozenset()) -> bool:
     """:func:`_same`, or a slip of a word of four letters or more: one letter missing, extra or
     swapped with its neighbour ("hlat", "sotp", "stp", "frez"), or, in a word of five or
@@ -240,6 +242,10 @@ class StopDetector:
         self._stop, self._hold, self._not_stop = v.stop, v.hold, v.not_stop
         self._initial = v.initial
         self._cue_words = frozenset(w for p in (*self._stop, *self._hold, *self._initial) for w in p)
+        self._vocabulary_words = frozenset(w for p in (*self._stop, *self._hold, *self._initial, *self._not_stop)
+                                           for w in p if len(w) >= 4)
+        self._slip_cache: dict[str, frozenset[str]] = {}
+        self._first_words = frozenset(p[0] for p in (*self._stop, *self._hold, *self._initial, *self._not_stop))
 
     @classmethod
     def from_files(cls, extra: Sequence[Path | str] = (), **kwargs: Any) -> StopDetector:
@@ -337,7 +343,9 @@ class StopDetector:
             return StopVerdict(False, why="no words")
         words, clause, commas = t.words, t.clause, t.commas
         # a not-stop phrase never reaches across a comma either ("no, don't, stop!")
-        covered = [(start, start + len(phrase)) for phrase in self._not_stop
+        # the first words of phrases that can occur here: the others are not looked for
+        firsts = {f for w in words for f in (w, collapse(w), *self._slips_of(w)) if f in self._first_words}
+        covered = [(start, start + len(phrase)) for phrase in self._not_stop if phrase[0] in firsts
                    for start in self._find(t, phrase, fuzzy=True)
                    if not commas & set(range(start, start + len(phrase) - 1))]
         shouting = sum(w.isupper() for w in t.raw) > len(t.raw) / 2
@@ -346,6 +354,8 @@ class StopDetector:
         dropped: list[str] = []
         for kind, phrases in (("stop", self._stop), ("hold", self._hold), ("initial", self._initial)):
             for phrase in phrases:
+                if phrase[0] not in firsts:
+                    continue
                 for start in self._find(t, phrase, fuzzy=True):
                     cue_seen = True
                     end = start + len(phrase)
@@ -407,26 +417,39 @@ class StopDetector:
         Fuzzy: one word may be slipped (:func:`_word_matches`) while the others are exact."""
         words, clause = t.words, t.clause
         n = len(phrase)
-        known = english_words()
         out = []
         for i in range(len(words) - n + 1):
             if clause[i] != clause[i + n - 1]:
                 continue
-            exact = [_same(words[i + k], phrase[k]) for k in range(n)]
-            if all(exact):
-                out.append(i)
-                continue
-            if not fuzzy:
-                continue
-            slipped = [k for k in range(n) if not exact[k]]
-            if n > 1 and len(slipped) == 1:
-                k = slipped[0]
-                w = words[i + k]
-                if _word_matches(w, phrase[k], known):
-                    out.append(i)
-            elif n == 1 and _word_matches(words[i], phrase[0], known):
+            slipped = 0
+            for k in range(n):
+                w, p = words[i + k], phrase[k]
+                if w == p or _same(w, p):
+                    continue
+                if not fuzzy or p not in self._slips_of(w):
+                    break
+                slipped += 1
+                if slipped > 1:
+                    break
+            else:
                 out.append(i)
         return out
+
+    def _slips_of(self, token: str) -> frozenset[str]:
+        """The vocabulary's words ``token`` is a slip of (remembered per token: a session says the
+        same words again and again, and a phrase is checked at every word)."""
+        hit = self._slip_cache.get(token)
+        if hit is None:
+            known = english_words()
+            if len(token) < 3 or token in known or token in NEVER_FUZZY:
+                hit = frozenset()
+            else:
+                hit = frozenset(w for w in self._vocabulary_words
+                                if abs(len(w) - len(token)) <= 1 + len(token) and _word_matches(token, w, known))
+            if len(self._slip_cache) > 65536:
+                self._slip_cache.clear()
+            self._slip_cache[token] = hit
+        return hit
 
     @staticmethod
     def _lead(t: _Tokens, start: int, by: str = "segment") -> int:
