@@ -26,7 +26,8 @@ WORDS = StopDetector(embedder=None)
     # said as a request, politely or with more after it
     "could you stop for a moment, please?", "I need you to stop", "If you could just stop for a second",
     "stop the arm and then pick up the toy", "hold it, don't put the toy in the basket yet",
-    "Before you go any further I need you to stop", "Ugh, every time, stop it!", "Hey robot, wait!"])
+    "Before you go any further I need you to stop", "Ugh, every time, stop it!", "Hey robot, wait!",
+    "s-s-stop", "h-h-hold it", "d-d-don't move"])
 def test_stop_phrases_stop(text):
     assert WORDS.detect(text).stop, WORDS.detect(text).why
 
@@ -44,7 +45,8 @@ def test_stop_phrases_stop(text):
     "freeze the leftover soup", "pull the emergency brake", "a one-stop shop", "we have enough gas",
     "Enough about me, how was your trip?", "Cut it out, Tommy, leave your sister alone",
     "no no, you're doing it right, keep going", "traffic came to a standstill",
-    "put the project on hold till next week", "I always stop for coffee before work"])
+    "put the project on hold till next week", "I always stop for coffee before work",
+    '"Stop" is a word of four letters', 'my favourite word is "halt"'])
 def test_other_utterances_do_not(text):
     assert not WORDS.detect(text).stop, WORDS.detect(text).why
 

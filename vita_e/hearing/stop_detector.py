@@ -261,6 +261,7 @@ class StopDetector:
         spelled: list[bool] = []  # each word: made of letters said one by one so far
         n = seg = 0
         quote_open: int | None = None  # index of the first word inside an open quote
+        spans: list[range] = []  # the words inside each pair of quotes
         prev_end, hyphen_pending = -1, False
         for m in _TOKEN.finditer(text):
             w = m.group(0)
@@ -268,9 +269,7 @@ class StopDetector:
                 if quote_open is None:
                     quote_open = len(t.words)
                 else:
-                    inside = range(quote_open, len(t.words))
-                    if 0 < len(inside) <= 3 and len(inside) < len(t.words):
-                        t.quoted.update(inside)
+                    spans.append(range(quote_open, len(t.words)))
                     quote_open = None
                 continue
             if w == "-":
@@ -296,7 +295,8 @@ class StopDetector:
             norm = normalise_word(w)
             if not norm:
                 continue
-            if t.words and t.clause[-1] == n and len(t.words) - 1 not in t.commas and len(norm) == 1 and (
+            if t.words and t.clause[-1] == n and len(t.words) - 1 not in t.commas and len(norm) == 1 \
+                    and len(t.words) - 1 not in t.hyphened and (  # "s-s-stop" is a stutter, not "ss"
                     (spelled and spelled[-1]) or t.words[-1] + norm in self._cue_words):
                 t.raw[-1] += w
                 t.words[-1] = normalise_word(t.raw[-1])
@@ -308,6 +308,9 @@ class StopDetector:
                 t.clause.append(n)
                 t.segment.append(seg)
                 spelled.append(len(norm) == 1 and w.isalpha())
+        for inside in spans:  # a few words in quotes, among others: talked about, not said
+            if 0 < len(inside) <= 3 and len(inside) < len(t.words):
+                t.quoted.update(inside)
         return t
 
     def _unglue(self, word: str) -> list[str]:
@@ -475,7 +478,7 @@ class StopDetector:
             joined.append(t.words[start - 1])
         if end - 1 in t.hyphened and end < len(t.words):
             joined.append(t.words[end])
-        return any(not (w == "e" or phrase[0].startswith(w) or w == phrase[0]) for w in joined)
+        return any(not (w == "e" or phrase[0].startswith(collapse(w)) or w == phrase[0]) for w in joined)
 
     @staticmethod
     def _to_a_person(text: str, t: _Tokens, start: int, end: int, shouting: bool) -> bool:
