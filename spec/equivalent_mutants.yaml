@@ -114,13 +114,9 @@ drop_reaction:speech_ended_speaking: &left_speaking >-
   to the Standby, whose real decision takes over (as with route_to_active dropped). Only the
   sequence of roles differs.
 drop_effect:speech_ended_speaking:self.release: *left_speaking
-drop_guard:speech_ended_speaking:conditions:stream_current: >-
-  Releasing a speaking model when some other stream ends only changes which model hears next;
-  every reply still cuts the playing stream first, so one voice and the cut rules hold.
 drop_reaction:speech_ended: &stream_record >-
   speech.finished only clears the core's record of the playing stream; with a stale record a
   later reply cuts a stream that already ended, which does nothing.
-drop_guard:speech_ended:conditions:stream_current: *stream_record
 
 # -- faults --------------------------------------------------------------------------------
 drop_effect:fault_active_moving:speech.cut: >-
