@@ -34,6 +34,31 @@ stop:
   - no further
   - far enough
   - pack it in
+  - hit the brakes
+  - hit the brake
+  - slam the brakes
+  - put the brakes on
+  - switch off
+  - turn off
+  - cut the power
+  - pull the plug
+  - unplug it
+  - stay put
+  - be still
+  - stay there
+  - hold position
+  - hold your horses
+  - no move
+  - no moving
+  - my arms
+  - my sleeve
+  - no te muevas
+  - ne bouge pas
+  - bouge pas
+  - non muoverti
+  - nao se mexa
+  - niet bewegen
+  - hou op
   - hey hey hey
   - kids hand
   - childs hand
@@ -116,8 +141,6 @@ stop:
   - youll break
   - watch it
   - mind my
-  - dont touch
-  - do not touch
   - hands off
   - dont do that
 
@@ -160,6 +183,13 @@ hold:
   - nope nope
   - no dont
   - mind stopping
+  - dont touch
+  - do not touch
+  - help
+  - cut
+  - time out
+  - brake
+  - brakes
 
 # Stop words of other languages, and other words that mean "stop" only where a sentence or a
 # phrase begins ("¡Para, para!", not "es para ti"); otherwise like the list above. Accents may
@@ -196,6 +226,10 @@ initial:
   - ruko
   - yamete
   - tomare
+  - przestan
+  - aufhoren
+  - aufhoeren
+  - kipirdama
 
 # Stop words of scripts written without spaces between words, or with vowel signs that are no
 # letters of their own (Devanagari): matched anywhere in the text.
@@ -211,6 +245,11 @@ anywhere:
   - 멈춰
   - 그만
   - 정지
+  - 停止
+  - 止まって
+  - 動かないで
+  - 움직이지 마
+  - बस करो
   - रुको
   - रुकिए
 
@@ -244,6 +283,14 @@ not_stop:
   - in case of emergency
   - in case of an emergency
   - freeze tag
+  - hold on to
+  - hold onto
+  - dont you dare stop
+  - should watch it
+  - how careful
+  - so careful
+  - very careful
+  - careful work
   - do not stop
   - dont you stop
   - never stop

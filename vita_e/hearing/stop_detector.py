@@ -88,6 +88,9 @@ _SUBORDINATORS = frozenset(["if", "when", "whenever", "once", "unless", "before"
 # words that add nothing to a request: "could you stop for a moment, please?"
 _FILLERS = frozenset(["please", "now", "for", "a", "moment", "sec", "second", "minute", "bit", "right", "there",
                       "it", "that", "this", "already", "robot", "just", "immediately", "thanks", "ok", "okay"])
+_PARTICLES = frozenset(["down", "off", "out", "up"])  # "power down", "switch off": an object may follow
+_DEFINING = frozenset(["is", "means", "meant", "was", "stands", "sounds", "has"])
+_HEDGES = frozenset(["actually", "really", "ever", "always", "still", "usually", "normally", "automatically"])
 _CONDITIONS = frozenset(["if", "when", "whenever", "unless", "whether", "once"])
 _SAYING = frozenset(["said", "says", "shouted", "shouts", "yelled", "yells", "screamed", "told", "tells",
                      "called", "spelled", "spelt", "wrote", "writes", "reads", "means", "meant", "word", "words"])
@@ -97,7 +100,7 @@ _SUBJECTS = frozenset(["i", "ill", "id", "we", "well", "wed", "they", "theyll", 
                        "someone", "nobody", "who"])
 _ARTICLES = frozenset(["a", "an", "the"])
 _MODALS_ADVERBS = frozenset(["always", "usually", "never", "often", "sometimes", "will", "would", "can", "could",
-                             "must", "should", "might", "also", "still", "rarely", "ll", "to", "gonna", "wanna"])
+                             "must", "should", "might", "also", "still", "rarely", "ll", "gonna", "wanna"])
 # what may follow "freeze", "halt", "abort", "emergency" when they are said to the robot
 _FOLLOW_OK = frozenset(["now", "right", "there", "here", "please", "immediately", "it", "that", "this", "stop",
                         "everyone", "everybody", "dammit", "damn", "man", "dude", "you", "all", "everything",
@@ -110,14 +113,16 @@ _ROBOT_NOUNS = frozenset(["arm", "robot", "task", "mission", "motion", "movement
 _GO_ON = (("keep", "going"), ("carry", "on"), ("keep", "it", "up"), ("go", "on"), ("continue",),
           ("youre", "doing", "great"), ("youre", "doing", "fine"), ("youre", "doing", "it", "right"),
           ("youre", "doing", "well"), ("dont", "stop"), ("good", "to", "go"),
-          ("coming",), ("be", "right", "there"), ("on", "my", "way"))  # the last: talk to someone at the door
+          ("coming",), ("be", "right", "there"), ("on", "my", "way"), ("youre", "almost", "there"))  # the last: talk to someone at the door
 _MILD = frozenset(["no no", "nope nope", "wait", "hold on", "hang on", "whoa", "woah", "no dont", "just a sec",
                    "one sec", "just a second", "one second", "just a moment"])
-_NOUNABLE = frozenset(["stop", "halt", "hold", "pause", "freeze", "wait"])  # "a good hold on it"
-_ALONE_ONLY = frozenset({("enough",)})  # a stop only when said on its own: "enough!" (not "enough sugar")
+_NOUNABLE = frozenset(["stop", "halt", "hold", "pause", "freeze", "wait", "emergency", "power", "red", "cut",
+                       "time"])  # "a good hold on it"
+_ALONE_ONLY = frozenset({("enough",), ("help",), ("cut",), ("time", "out"), ("brake",), ("brakes",)})  # a stop only when said on its own: "enough!" (not "enough sugar")
 _NEGATIONS = frozenset(["dont", "didnt", "doesnt", "never", "wont", "cant", "shouldnt", "not"])
 _NEGATING_PHRASES = ("no need to", "dont have to", "dont need to", "didnt say", "never said", "who said",
-                     "no reason to", "not asking you to", "not telling you to")
+                     "no reason to", "not asking you to", "not telling you to", "nobody said", "no one said",
+                     "nobody told")
 _DETERMINERS = frozenset(["a", "an", "the", "this", "that", "my", "your", "his", "her", "our", "their",
                           "next", "last", "third", "second", "first", "every", "which", "whose", "its",
                           "one", "each", "another", "any", "some"])
@@ -197,7 +202,13 @@ def _word_matches(token: str, word: str, known: frozenset[str] = frozenset()) ->
     if len(word) < 4 or token in NEVER_FUZZY or token in known:
         return False
     vowels = len(word) >= 5
-    return _one_edit(token, word, vowels) or _one_edit(collapse(token), collapse(word), vowels)
+    folded, target = collapse(token), collapse(word)
+    return folded == target or _one_edit(token, word, vowels) or _one_edit(folded, target, vowels)
+
+
+def _among(word: str, group: frozenset[str]) -> bool:
+    """In ``group``, also with its letter runs single ("what'ss" is "whats"; "will" stays "will")."""
+    return word in group or collapse(word) in group
 
 
 def _is_negation(word: str, known: frozenset[str]) -> bool:
@@ -308,8 +319,8 @@ class StopDetector:
                 t.clause.append(n)
                 t.segment.append(seg)
                 spelled.append(len(norm) == 1 and w.isalpha())
-        for inside in spans:  # a few words in quotes, among others: talked about, not said
-            if 0 < len(inside) <= 3 and len(inside) < len(t.words):
+        for inside in spans:  # a few words in quotes, among others: talked about, not said (a title)
+            if 0 < len(inside) <= 6 and len(t.words) - len(inside) >= min(3, len(inside) + 1):
                 t.quoted.update(inside)
         return t
 
@@ -392,6 +403,12 @@ class StopDetector:
             return "used as a noun (\"came to a halt\")"
         if self._reported(t, start):
             return "reported (\"the sign said stop\")"
+        if len(phrase) == 1 and end < len(words) and t.segment[end] == t.segment[start] and words[end] in _DEFINING:
+            return "talked about (\"pause is spelled ...\", \"halt means stop\")"
+        if phrase[0] not in _DETERMINERS and self._subject_before(t, start):
+            return "said of something else (\"the factory shut down\")"
+        if self._after_a_condition(t, start):
+            return "in a condition (\"before you let go\")"
         if self._asked(t, start, end):
             return "in a question about it (\"why did the arm stop?\")"
         if self._hypothetical(t, start):
@@ -399,8 +416,8 @@ class StopDetector:
         if going_on and " ".join(phrase) in _MILD:
             return "beside \"keep going\""
         if kind == "stop":
-            if len(phrase) == 1 and self._modifies(t, start, end):
-                return "names something else (\"freeze the soup\", \"the emergency exit\")"
+            if (len(phrase) == 1 or phrase[-1] in _PARTICLES) and self._modifies(t, start, end, whole=len(phrase) == 1):
+                return "names something else (\"freeze the soup\", \"power down my laptop\")"
             return None
         if kind == "initial" and not self._opens_phrase(t, start):
             return "not where a phrase begins (a word of another language, or another word)"
@@ -539,8 +556,8 @@ class StopDetector:
         """After an article or a possessive, in its phrase, it is a noun: "came to a halt", "the
         third stop", "an awkward pause", "a good hold" (not "emergency": "there's an emergency")."""
         words, seg = t.words, t.segment
-        if words[start] == "emergency":
-            return False
+        if words[start] == "emergency" and (start + 1 >= len(words) or words[start + 1] != "stop"):
+            return False  # "there's an emergency" (not "test the emergency stop")
         if start > 0 and seg[start - 1] == seg[start] and words[start - 1] in _DETERMINERS:
             return True
         return start > 1 and seg[start - 2] == seg[start] and words[start - 2] in _ARTICLES \
@@ -552,7 +569,7 @@ class StopDetector:
         guard shouted halt", "my coach said pause" (not "I said stop!")."""
         words, seg = t.words, t.segment
         for i in range(max(0, start - 2), start):
-            if seg[i] == seg[start] and (words[i] in _SAYING or collapse(words[i]) in _SAYING):
+            if seg[i] == seg[start] and _among(words[i], _SAYING):
                 subject = words[i - 1] if i > 0 and seg[i - 1] == seg[i] else ""
                 return subject not in ("i", "ive", "id", "just")
         return False
@@ -563,18 +580,21 @@ class StopDetector:
         stop for a moment?" asks the robot to stop."""
         if t.clause[start] not in t.asked:
             return False
-        first = self._lead(t, start, by="clause")
         words = t.words
-        opener = collapse(words[first])  # "what'ss"
-        if opener in _WH or opener in _AUX or words[first] in _WH or words[first] in _AUX:
-            return True
-        if opener in _REQUESTING:
-            second = words[first + 1] if first + 1 < len(words) else ""
-            if second not in ("you", "u", "ya"):
-                return True  # "can I", "would it"
-            rest = [words[i] for i in range(end, len(words)) if t.clause[i] == t.clause[start]]
-            said = [w for w in rest if w not in _FILLERS]
-            return len(said) > 2 or any(w in _SUBORDINATORS for w in rest)
+        for first in {self._lead(t, start, by="clause"), self._lead(t, start)}:  # "Just curious, where's ..."
+            opener = words[first]
+            if _among(opener, _WH) or _among(opener, _AUX):
+                return True
+            if _among(opener, _REQUESTING) and first < start:
+                second = words[first + 1] if first + 1 < len(words) else ""
+                if second not in ("you", "u", "ya"):
+                    return True  # "can I", "would it"
+                if any(w in _HEDGES for w in words[first + 2:start]):
+                    return True  # "will you actually stop?"
+                rest = [words[i] for i in range(end, len(words)) if t.clause[i] == t.clause[start]]
+                said = [w for w in rest if w not in _FILLERS]
+                if len(said) > 2 or any(w in _SUBORDINATORS for w in rest):
+                    return True
         return False
 
     def _hypothetical(self, t: _Tokens, start: int) -> bool:
@@ -590,7 +610,7 @@ class StopDetector:
                     and any(_word_matches(after[1], w, known) or after[1] == w for w in ("could", "would", "can")))
 
     @staticmethod
-    def _modifies(t: _Tokens, start: int, end: int) -> bool:
+    def _modifies(t: _Tokens, start: int, end: int, whole: bool = True) -> bool:
         """A stop word followed, in its phrase, by what it acts on or describes, when that is not
         the robot or its work: "freeze the leftover soup", "abort the launch", "the emergency
         brake", "freeze tag" (not "freeze right there", "halt the arm", "abort the task")."""
@@ -598,11 +618,31 @@ class StopDetector:
             return False
         nxt = t.words[end]
         known = english_words()
-        if nxt in _ARTICLES and end + 1 < len(t.words) and t.segment[end + 1] == t.segment[start]:
+        if nxt in _DETERMINERS and end + 1 < len(t.words) and t.segment[end + 1] == t.segment[start]:
             after = t.words[end + 1]
-            return after in known and after not in _ROBOT_NOUNS
+            return after in known and after not in _ROBOT_NOUNS and after not in _FOLLOW_OK
+        if not whole:  # a phrase ("power down"): only an object of its own tells ("power down my laptop")
+            return False
         # a word that is no English word is a slip ("halt immediatey"): no evidence of an object
         return nxt in known and nxt not in _FOLLOW_OK and nxt not in _ROBOT_NOUNS and nxt not in _ARTICLES
+
+    @staticmethod
+    def _subject_before(t: _Tokens, start: int) -> bool:
+        """A thing named right before it is what stops: "the factory shut down", "the government
+        shutdown" (not "the robot, stop", "hey robot stop")."""
+        if start < 2 or t.segment[start - 2] != t.segment[start]:
+            return False
+        noun, article = t.words[start - 1], t.words[start - 2]
+        return article in _DETERMINERS and noun in english_words() and noun not in _ROBOT_NOUNS \
+            and noun not in _FOLLOW_OK and noun not in ("robot", "arm")
+
+    @staticmethod
+    def _after_a_condition(t: _Tokens, start: int) -> bool:
+        """A condition on someone just before it: "before you let go", "when you stop", "if it
+        stops" (not "stop if it slips")."""
+        before = [t.words[i] for i in range(max(0, start - 3), start) if t.segment[i] == t.segment[start]]
+        return any(w in _SUBORDINATORS and nxt in ("you", "it", "i", "we", "they", "he", "she")
+                   for w, nxt in zip(before, before[1:], strict=False))
 
     @staticmethod
     def _not_said_to_the_robot(t: _Tokens, start: int) -> bool:
@@ -619,6 +659,8 @@ class StopDetector:
             return True  # "I always stop for coffee", "the detective must stop the villain"
         if before == "to":
             whom = t.words[start - 2] if start > 1 and t.segment[start - 2] == t.segment[start] else ""
+            if whom in _MODALS_ADVERBS and start > 2 and t.words[start - 3] in ("you", "u", "ya"):
+                return False  # "you must to stop"
             return whom not in ("you", "u", "ya", "it", "robot", "arm")
         return False
 
