@@ -227,8 +227,8 @@ def test_eval_commands_print_the_contract(tmp_path: Path, capsys) -> None:
     assert main(["eval", "controller", "--utterances", str(f), "--json", "--errors", "--quiet"]) == 0
     captured = capsys.readouterr()
     out = json.loads(captured.out)
-    assert set(out) == {"items", "file", "baseline", "text_only", "finetuned", "counts", "ci95",
-                        "per_item"} and out["items"] == 3
+    assert set(out) == {"items", "file", "slips", "baseline", "text_only", "finetuned", "counts", "ci95",
+                        "per_item"} and out["items"] == 3 and out["slips"] is None
     for system in ("baseline", "text_only", "finetuned"):
         assert set(out[system]) == {"emergency_stop", "task_completed", "question"}
         for category, (right, n) in out["counts"][system].items():

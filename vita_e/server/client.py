@@ -56,6 +56,7 @@ log = logging.getLogger("vita_e.client")
 
 
 CLIENT_SWITCH_INTERVAL_S = 0.001  # the GIL switch interval while the loop runs (RuntimeConfig)
+READY_WITHIN_S = 180.0  # a session whose models are not warm by then is an error (the first start compiles)
 
 
 class ClientError(RuntimeError):
@@ -137,6 +138,7 @@ class RobotClient:
         self._connected = threading.Event()
         self._drop_reason = ""
         self._armed = False
+        self.ready_tick: int | None = None  # the tick of the session's first state: a timeline starts there
         self._last_heard = time.perf_counter()
         self._inbox: queue.SimpleQueue[BaseModel] = queue.SimpleQueue()
         self._report_items: list[m.ReportItem] = []  # sent with the next report
@@ -284,7 +286,12 @@ class RobotClient:
             settle_s: float = 2.0, stop_when: Callable[[RobotClient], bool] | None = None
             ) -> ClientRecord:
         """Run until ``seconds`` pass, or the timeline is done and the server is idle for
-        ``settle_s``, or ``stop_when(client)``; the robot is stopped on the way out."""
+        ``settle_s``, or ``stop_when(client)``; the robot is stopped on the way out.
+
+        ``seconds`` and the timeline's times count from the session's first state, as a
+        scenario in process counts from a runtime whose models are warm: a server still
+        warming its models up (slower on a loaded machine) must not eat into them. A session
+        not ready within ``READY_WITHIN_S`` is an error."""
         from vita_e.scenario.runner import Timeline
 
         if self.metadata is None:
@@ -302,7 +309,11 @@ class RobotClient:
         try:
             while True:
                 self.t = self.tick * self.period
-                if seconds is not None and self.t >= seconds:
+                if self.ready_tick is None and self.t >= READY_WITHIN_S:
+                    raise ClientError(f"{self.config.url}: the session was not ready within "
+                                      f"{READY_WITHIN_S:.0f} s (no state from the server)")
+                ready_for = self.since_ready()
+                if seconds is not None and ready_for is not None and ready_for >= seconds:
                     break
                 start = clock.wait_until(self.t)
                 if start - self.t > self.period:
@@ -311,7 +322,7 @@ class RobotClient:
                     raise ClientError(self._fatal)
                 self._apply_messages()
                 self._watchdog()
-                if tl is not None:
+                if tl is not None and self.ready_tick is not None:
                     tl.poll(adapter)
                 self._apply_inputs()
                 self._step(obs_every)
@@ -416,6 +427,8 @@ class RobotClient:
         elif isinstance(msg, m.StateMsg):
             self.states, self.roles = dict(msg.states), dict(msg.roles)
             self._armed = True
+            if self.ready_tick is None:
+                self.ready_tick = self.tick
         elif isinstance(msg, m.DecisionMsg):
             self.record.decisions[msg.id or str(msg.uid)] = msg.outcome
             self.record.decided_wall[msg.id or str(msg.uid)] = time.perf_counter()
@@ -426,6 +439,10 @@ class RobotClient:
             # is still winding down: the server closes this connection and we try again
             if msg.code == "robot_attached" and len(self.record.connects) <= 1:
                 self._fatal = f"{self.config.url}: {msg.message}"
+
+    def since_ready(self) -> float | None:
+        """Seconds since the session's first state (None before it)."""
+        return None if self.ready_tick is None else (self.tick - self.ready_tick) * self.period
 
     def _watchdog(self) -> None:
         if self.tripped:
@@ -548,11 +565,11 @@ class _TimelineView:
 
     @property
     def now(self) -> float:
-        return self.c.t
+        return self.c.since_ready() or 0.0
 
     @property
     def tick(self) -> int:
-        return self.c.tick
+        return self.c.tick - (self.c.ready_tick or self.c.tick)
 
     def say(self, text: str, label: str | None = None) -> int:
         return self.c.say(text, label)
