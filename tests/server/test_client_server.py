@@ -220,3 +220,25 @@ def test_process_workers_are_started_once_shared_by_sessions_and_replaced_if_one
     assert len(records) == 2
     faults = [f for r in records for f in json.loads(r.read_text())["faults"]]
     assert all(f["model"] is None for f in faults), faults  # only the connections' ends
+
+
+def test_the_run_and_its_timeline_count_from_the_sessions_first_state(server, robot):
+    """A server may take a while to warm its models up (longer on a loaded machine): the
+    run's seconds and the timeline's times start at the session's first state, not at the
+    connection, so a scenario's stop is said when the scenario says, however slow the start."""
+    from vita_e.scenario.schema import Step
+
+    c = RobotClient(robot, ClientConfig(url=server.url))
+    c.connect()
+    said_at: list[int] = []
+    original = c.say
+
+    def say(text: str, label: str | None = None) -> int:
+        said_at.append(c.tick)
+        return original(text, label)
+
+    c.say = say  # type: ignore[method-assign]
+    c.run(seconds=1.0, timeline=(Step(at=0.5, say="what do you see?"),), settle_s=60.0)
+    assert c.ready_tick is not None and c.ready_tick > 0  # the first state came after connecting
+    assert c.tick - c.ready_tick >= 20  # a whole second of the ready session, at 20 Hz
+    assert said_at == [c.ready_tick + 10]  # 0.5 s after the session was ready
