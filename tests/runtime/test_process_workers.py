@@ -16,6 +16,8 @@ import pytest
 
 from tests.runtime.conftest import (
     REPLIES,
+    WIDE_DEADLINES,
+    WIDE_PACE_TICKS,
     DriftExpert,
     PreparingController,
     RaisingController,
@@ -30,6 +32,10 @@ from vita_e.fsm import events as ev
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig, start_processes
 
 PROC = RuntimeConfig(clock="real", workers="process")
+# for the tests whose subject is not a deadline (see conftest.spec_with_deadlines): a stall
+# of a loaded machine is then no fault, and a death is seen as a death, not as a late chunk
+PROC_PACED = RuntimeConfig(clock="real", workers="process", chunk_pace_ticks=WIDE_PACE_TICKS)
+WIDE = {"config": PROC_PACED, "spec": WIDE_DEADLINES}
 
 
 def _stamps(path: Path) -> list[tuple[int, float, str]]:
@@ -47,7 +53,7 @@ def test_both_models_infer_at_once_in_their_own_processes(robot, tmp_path) -> No
     stamp = tmp_path / "pieces.txt"
     models = tuple(ModelInstance(StampingController(dict(REPLIES), str(stamp), piece_s=0.006),
                                  DriftExpert(delay_s=0.03)) for _ in range(2))
-    with Runtime(models, robot, config=PROC) as rt:
+    with Runtime(models, robot, **WIDE) as rt:
         pids = {rt._workers[m].process.process.pid for m in ("I", "II")}
         rt.say("pick up the can")
         rt.run_for(0.6)
@@ -78,7 +84,7 @@ def test_a_child_encodes_a_turn_s_words_before_its_image_is_sent(robot, tmp_path
     models = (ModelInstance(PreparingController(dict(REPLIES), piece_s=0.002, prepare_s=0.01,
                                                 note_file=str(notes)), DriftExpert()),
               ModelInstance(SlowController(dict(REPLIES)), DriftExpert()))
-    with Runtime(models, robot, config=PROC) as rt:
+    with Runtime(models, robot, **WIDE) as rt:
         pid = rt._workers["I"].process.process.pid
         rt.say("what do you see")
         rt.run_for(0.5)
@@ -104,7 +110,7 @@ def test_children_started_once_serve_one_runtime_after_another_seeded_per_run(
             for offset, proc in zip((0, 1000), procs.values(), strict=True):
                 proc.seed(run_seed + offset)
             seeds.write_text("")
-            with Runtime(models, robot, config=PROC, processes=procs) as rt:
+            with Runtime(models, robot, processes=procs, **WIDE) as rt:
                 rt.say("pick up the can")
                 rt.run_for(0.8)
             assert any(isinstance(c.item, ev.Speak) for c in rt.record.commands)
@@ -123,7 +129,7 @@ def test_children_started_once_serve_one_runtime_after_another_seeded_per_run(
 def test_a_model_that_raises_in_its_process_is_a_fault_with_its_message(robot) -> None:
     models = (ModelInstance(RaisingController(dict(REPLIES)), DriftExpert()),
               ModelInstance(SlowController(dict(REPLIES), piece_s=0.001), DriftExpert()))
-    with Runtime(models, robot, config=PROC) as rt:
+    with Runtime(models, robot, **WIDE) as rt:
         rt.say("boom")
         rt.run_for(0.4)
         faults = _faults(rt)
@@ -135,7 +141,7 @@ def test_a_model_that_raises_in_its_process_is_a_fault_with_its_message(robot) -
 def test_a_worker_process_that_dies_is_a_fault_and_the_standby_takes_over(robot) -> None:
     models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.004),
                                  DriftExpert(delay_s=0.02)) for _ in range(2))
-    with Runtime(models, robot, config=PROC) as rt:
+    with Runtime(models, robot, **WIDE) as rt:
         rt.say("pick up the can")
         rt.run_for(0.8)
         acting = rt.core.view()["roles"]

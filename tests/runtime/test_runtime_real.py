@@ -12,6 +12,8 @@ import numpy as np
 from tests.runtime.conftest import (
     REPLIES,
     SMALL,
+    WIDE_DEADLINES,
+    WIDE_PACE_TICKS,
     BlockingController,
     DriftExpert,
     PreparingController,
@@ -24,6 +26,9 @@ from vita_e.robot.sim import MujocoRobot
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
 
 REAL = RuntimeConfig(clock="real")
+# for the tests whose subject is not a deadline (see conftest.spec_with_deadlines)
+WIDE = {"config": RuntimeConfig(clock="real", chunk_pace_ticks=WIDE_PACE_TICKS),
+        "spec": WIDE_DEADLINES}
 
 
 def _overlap(a: dict, b: dict) -> float:
@@ -42,7 +47,7 @@ def _act_then_ask(rt: Runtime, ask_s: float, questions: int = 3) -> None:
 def test_both_models_infer_at_once_while_the_loop_keeps_its_rate(robot) -> None:
     models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.006),
                                  DriftExpert(delay_s=0.03)) for _ in range(2))
-    with Runtime(models, robot, config=REAL) as rt:
+    with Runtime(models, robot, **WIDE) as rt:
         _act_then_ask(rt, 0.4)
     chunks = [c for c in rt.record.calls if c["kind"] == "chunk"]
     turns = [c for c in rt.record.calls if c["kind"] == "turn" and c["start"] > 0.5]
@@ -195,7 +200,7 @@ def test_a_turn_encodes_its_words_while_the_camera_renders_its_image() -> None:
     ctl = PreparingController(dict(REPLIES), piece_s=0.002, prepare_s=0.06)
     models = (ModelInstance(ctl, DriftExpert()),
               ModelInstance(SlowController(dict(REPLIES)), DriftExpert()))
-    with Runtime(models, robot, config=REAL) as rt:
+    with Runtime(models, robot, **WIDE) as rt:
         rt.run_for(0.2)  # the warm-up's frame is too old for the turn: it needs a render
         renders = len(robot.render_spans)
         rt.say("what do you see")
