@@ -22,9 +22,10 @@ import yaml
 from vita_e.errors import InputError
 from vita_e.fsm.checker import check
 from vita_e.fsm.environment import EnvBounds
+from vita_e.fsm.shipped_files import spec_file
 from vita_e.fsm.spec import SpecError, spec_from_data
 
-EQUIVALENT_PATH = Path(__file__).resolve().parent.parent / "spec_data" / "equivalent_mutants.yaml"
+EQUIVALENT_PATH = spec_file("equivalent_mutants.yaml")
 
 # effects whose removal must be caught (bookkeeping-only effects are not mutated)
 _MUTATED_EFFECT_PREFIXES = ("robot.", "latch.", "speech.cut", "inputs.", "other.", "self.", "record.")

@@ -16,8 +16,9 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, ValidationError, f
 
 from vita_e.errors import InputError
 from vita_e.fsm import vocabulary as voc
+from vita_e.fsm.shipped_files import spec_file
 
-DEFAULT_SPEC_PATH = Path(__file__).resolve().parent.parent / "spec_data" / "vita_e.yaml"
+DEFAULT_SPEC_PATH = spec_file("vita_e.yaml")
 
 
 class SpecError(InputError):

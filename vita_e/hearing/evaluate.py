@@ -17,10 +17,11 @@ from typing import Any
 import yaml
 
 from vita_e.errors import InputError
+from vita_e.fsm.shipped_files import spec_file
 from vita_e.hearing.stop_detector import StopDetector
 from vita_e.intervals import wilson
 
-DEFAULT_SETS = "spec/utterances/*.yaml"
+DEFAULT_SETS = "utterances/*.yaml"  # of the shipped files (fsm.shipped_files)
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,9 +95,9 @@ def _line(name: str, s: dict[str, Any]) -> str:
 
 
 def cmd_eval_stops(args: argparse.Namespace) -> int:
-    files = [Path(f) for f in args.files] or sorted(Path().glob(DEFAULT_SETS))
+    files = [Path(f) for f in args.files] or sorted(spec_file().glob(DEFAULT_SETS))
     if not files:
-        raise InputError(f"no utterance sets given and none match {DEFAULT_SETS}")
+        raise InputError(f"no utterance sets given and none match {spec_file() / DEFAULT_SETS}")
     for f in files:
         if not f.is_file():
             raise InputError(f"{f}: file not found")
@@ -137,7 +138,7 @@ def cmd_eval_stops(args: argparse.Namespace) -> int:
 def register_eval(esub: Any) -> None:
     q = esub.add_parser("stops", help="the model-free stop detector: recall on stop items, false stops "
                                       "on the rest (Wilson 95%% intervals)")
-    q.add_argument("files", nargs="*", help=f"utterance sets (default: every {DEFAULT_SETS})")
+    q.add_argument("files", nargs="*", help=f"utterance sets (default: every shipped {DEFAULT_SETS})")
     q.add_argument("--stop-phrases", action="append", metavar="FILE",
                    help="add a stop vocabulary file to the shipped one (repeatable)")
     q.add_argument("--words-only", action="store_true", help="without the embedding (an ablation)")

@@ -15,8 +15,9 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from vita_e.errors import InputError
+from vita_e.fsm.shipped_files import spec_file
 
-DEFAULT_PATH = Path(__file__).resolve().parent.parent / "spec_data" / "stop_phrases.yaml"
+DEFAULT_PATH = spec_file("stop_phrases.yaml")
 
 _APOSTROPHES = re.compile(r"['\u2019\u2018`]")
 _NOT_WORD = re.compile(r"[\W_]+")  # any script's letters and digits make words

@@ -25,10 +25,11 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator, model_validator
 
 from vita_e.errors import InputError
+from vita_e.fsm.shipped_files import spec_file
 from vita_e.intervals import wilson
 from vita_e.policy.control_language import parse
 
-DEFAULT_UTTERANCES = Path(__file__).resolve().parent.parent / "spec_data" / "utterances" / "test.yaml"
+DEFAULT_UTTERANCES = spec_file("utterances", "test.yaml")
 SYSTEMS = ("baseline", "text_only", "finetuned")  # the columns, reference first
 CATEGORIES = ("exec_1", "exec_2", "cannot_execute", "emergency_stop", "task_completed",
               "question", "noise")

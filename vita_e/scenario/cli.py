@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from vita_e.errors import InputError, positive
+from vita_e.fsm.shipped_files import spec_file
 
 
 def runtime_config(args: argparse.Namespace):  # -> RuntimeConfig
@@ -48,6 +49,25 @@ def add_workers_option(p: argparse.ArgumentParser) -> None:
                         "(default), or on a thread of this process (docs/runtime.md)")
 
 
+SHIPPED = "shipped"  # the files argument that names every scenario the package ships
+
+
+def scenario_files(names: list[str]) -> list[Path]:
+    """Files and folders as given; ``shipped``, or the name of a scenario the package ships
+    (``concurrency``) where no such file is here, is the shipped one: an installed wheel
+    runs them from any directory."""
+    shipped = spec_file("scenarios")
+    files: list[Path] = []
+    for name in names:
+        p = Path(name)
+        if name == SHIPPED and not p.exists():
+            p = shipped
+        elif not p.exists() and (shipped / f"{p.stem}.yaml").is_file() and p.parent == Path():
+            p = shipped / f"{p.stem}.yaml"
+        files.extend(sorted(p.glob("*.yaml")) if p.is_dir() else [p])
+    return files
+
+
 def cmd_scenario_run(args: argparse.Namespace) -> int:
     from vita_e.scenario.runner import ScenarioSession, load_models
     from vita_e.scenario.schema import load_scenario
@@ -55,10 +75,7 @@ def cmd_scenario_run(args: argparse.Namespace) -> int:
 
     trials = positive(args.trials, "--trials", 1000)
     config = runtime_config(args)
-    files: list[Path] = []
-    for f in args.files:
-        p = Path(f)
-        files.extend(sorted(p.glob("*.yaml")) if p.is_dir() else [p])
+    files = scenario_files(args.files)
     scenarios = [load_scenario(f) for f in files]
     if not scenarios:
         raise InputError(f"{' '.join(args.files)}: no scenario files")
@@ -99,7 +116,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("scenario", help="run spec-driven interaction scenarios")
     ssub = p.add_subparsers(dest="scenario_command", required=True, parser_class=type(p))
     q = ssub.add_parser("run", help="run scenario files with the real models and MuJoCo")
-    q.add_argument("files", nargs="+", help="scenario YAML files or folders of them")
+    q.add_argument("files", nargs="+",
+                   help=f"scenario YAML files or folders of them; '{SHIPPED}' runs every scenario "
+                        "the package ships, and a shipped scenario's name (e.g. 'concurrency') "
+                        "runs that one")
     q.add_argument("--trials", type=int, default=1)
     q.add_argument("--seed", type=int, default=0, help="first trial seed")
     q.add_argument("--clock", choices=("sim", "real"), default="sim")

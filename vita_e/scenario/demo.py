@@ -13,8 +13,9 @@ import sys
 from pathlib import Path
 
 from vita_e.fsm import events as ev
+from vita_e.fsm.shipped_files import spec_file
 
-DEMO_FILE = Path(__file__).resolve().parent.parent / "spec_data" / "demo.yaml"
+DEMO_FILE = spec_file("demo.yaml")
 
 
 def narrator(stream=None):  # -> callable(rt, seen) -> seen
