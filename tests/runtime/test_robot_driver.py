@@ -7,12 +7,15 @@ import numpy as np
 
 from vita_e.fsm import events as ev
 from vita_e.robot.action_stack import RetractionState
+from vita_e.robot.embodiment import PANDA
 from vita_e.robot.protocol import ActionStatus, RobotMode, TickReport
 from vita_e.runtime.robot_driver import RobotDriver
 
 
 class RecordingRobot:
     """Test double: records the actions it is given and the stops it is told."""
+
+    embodiment = PANDA  # 8 actions a step: what the driver checks a chunk against
 
     def __init__(self) -> None:
         self.actions: list[np.ndarray | None] = []
@@ -97,3 +100,20 @@ def test_between_chunks_baseline_holds_the_stop_until_the_chunk_ran_out() -> Non
     out = d.step()
     assert out.deferred_stop == 1 and robot.stops == [1]
     assert d.halt(0, "estop") is True  # the e-stop input never waits
+
+
+def test_a_chunk_that_does_not_fit_the_robot_is_refused_before_anything_of_it_runs() -> None:
+    import pytest
+
+    from vita_e.runtime.robot_driver import BadChunk
+
+    robot = RecordingRobot()
+    d = RobotDriver(robot, ensemble=1)
+    d.execute("I", 1, 1, chunk(0.0), skip=0)
+    bad = chunk(5.0)
+    bad[4, 2] = np.inf
+    for actions in (chunk(0.0)[:, :7], bad, chunk(0.0)[:0]):
+        with pytest.raises(BadChunk, match="chunk 2 of model I, loop 1"):
+            d.execute("I", 1, 2, actions, skip=0)
+    d.step()
+    assert [a[0] for a in robot.actions] == [0.0]  # the good chunk goes on

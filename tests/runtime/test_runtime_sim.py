@@ -147,16 +147,25 @@ def test_a_model_that_raises_stops_the_robot_and_the_standby_takes_over(robot) -
     assert first(rt, ev.Speak, rt.now - 0.5).item.model == "II"
 
 
+class _BentExpert(DriftExpert):
+    """Test double: its chunks are bent by ``bend`` (a broken or hostile action expert)."""
+
+    def __init__(self, bend) -> None:
+        super().__init__()
+        self.bend = bend
+
+    def act(self, condition, state, should_stop=None):
+        return self.bend(super().act(condition, state, should_stop))
+
+
+def _far_out_of_limit(chunk: np.ndarray) -> np.ndarray:
+    chunk[:, 0] = 50.0  # rad: finite, the right shape, and far past the joint's limit
+    return chunk
+
+
 def test_a_robot_fault_is_a_safe_stop_with_a_record(robot) -> None:
-    class NaNExpert(DriftExpert):
-        """Test double: produces a non-finite chunk (the robot rejects it)."""
-
-        def act(self, condition, state, should_stop=None):
-            out = super().act(condition, state, should_stop)
-            out[:, 0] = np.nan
-            return out
-
-    models = tuple(ModelInstance(ScriptedController(dict(REPLIES)), NaNExpert()) for _ in range(2))
+    models = tuple(ModelInstance(ScriptedController(dict(REPLIES)), _BentExpert(_far_out_of_limit))
+                   for _ in range(2))
     rt = Runtime(models, robot)
     rt.say("pick up the can")
     rt.run_for(1.0)
@@ -166,6 +175,33 @@ def test_a_robot_fault_is_a_safe_stop_with_a_record(robot) -> None:
     assert set(rt.core.view()["states"].values()) <= {"idle", "speaking"}
     assert rt.record.ticks[-1].stopped
 
+
+def _nan(chunk: np.ndarray) -> np.ndarray:
+    chunk[3, 0] = np.nan
+    return chunk
+
+
+@pytest.mark.parametrize(("bend", "why"), [
+    (_nan, "not finite"),
+    (lambda c: c[:, :3], "shape (16, 3), expected (n >= 1, 8)"),
+    (lambda c: c[0], "shape (8,)"),
+    (lambda c: c[:0], "shape (0, 8)"),
+    (lambda c: c.astype(str), "is not a real number"),
+    (lambda c: c.tolist(), "not an array (list)"),
+], ids=["nan", "16x3", "8", "0x8", "strings", "list"])
+def test_a_bad_chunk_is_the_models_fault_never_reaches_the_robot_and_the_standby_takes_over(
+        robot, bend, why) -> None:
+    models = (ModelInstance(ScriptedController(dict(REPLIES)), _BentExpert(bend)),
+              scripted_models()[1])
+    rt = Runtime(models, robot)
+    rt.say("pick up the can")
+    rt.run_for(1.0)  # no exception escapes the loop
+    faults = [c.item for c in rt.record.commands_of(ev.FaultRecorded)]
+    assert faults and faults[0].model == "I" and faults[0].reason.startswith("bad action chunk")
+    assert why in faults[0].reason
+    assert not rt.record.commands_of(ev.ExecuteChunk)  # nothing of it was executed
+    assert rt.core.view()["roles"] == {"I": "standby", "II": "active"}
+    assert rt.record.ticks[-1].stopped and rt.record.violations == []
 
 def test_a_monitor_violation_halts_the_robot_and_is_reported(robot) -> None:
     """A broken spec (HALT by the Standby does not stop the robot): the monitor catches it.
@@ -292,3 +328,19 @@ def test_without_the_stop_detector_a_missed_stop_keeps_the_arm_moving(robot) -> 
     rt.run_for(1.0)
     assert first(rt, ev.Halt, t_say) is None
     assert rt.record.ticks[-1].moving
+
+
+def test_the_trace_is_on_disk_step_by_step_while_the_run_goes_on(robot, tmp_path) -> None:
+    import json
+
+    path = tmp_path / "trace.jsonl"
+    rt = Runtime(scripted_models(), robot, trace=path)
+    try:
+        rt.say("pick up the can")
+        rt.run_for(0.5)
+        header, *lines = path.read_text(encoding="utf-8").splitlines()  # while it is open
+        assert "spec_version" in json.loads(header)
+        assert len(lines) == rt._trace._step > 10  # type: ignore[union-attr]
+        assert [json.loads(line)["step"] for line in lines] == list(range(1, len(lines) + 1))
+    finally:
+        rt.close()

@@ -242,3 +242,29 @@ def test_a_robot_that_never_sends_an_image_is_told_and_disconnected(tmp_path):
         ws2.send(encode({"kind": "hello", "role": "robot"}))
         assert _error(ws2)["code"] == "no_observation"  # a new session, not "attached"
         ws2.close()
+
+
+def test_an_observation_tick_that_goes_back_or_jumps_is_refused_and_later_ones_still_count(server):
+    ws, _ = _open(server.url)
+    try:
+        ws.send(encode({"kind": "hello", "role": "robot"}))
+
+        def obs(tick: int) -> dict:
+            return {"kind": "observation", "tick": tick, "timestamp": tick / 20,
+                    "state": np.zeros(8, np.float32), "velocity": np.zeros(7, np.float32),
+                    "images": {"front": np.zeros((32, 32, 3), np.uint8)}}
+
+        ws.send(encode(obs(10)))
+        for tick, why in ((2**64 - 1, "is past"), (500, "jumps 490 ticks"), (9, "before")):
+            ws.send(encode(obs(tick)))
+            err = _error(ws)
+            assert err["code"] == "invalid" and why in err["message"], err
+        ws.send(encode(obs(12)))  # the robot's own count goes on: still the server's view
+        session = server.server.session
+        for _ in range(200):
+            if session.robot is not None and session.robot.observe(render=False).tick == 12:
+                break
+            threading.Event().wait(0.01)
+        assert session.robot.observe(render=False).tick == 12
+    finally:
+        ws.close()

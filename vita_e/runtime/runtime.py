@@ -53,7 +53,7 @@ from vita_e.runtime.clock import (
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.process_worker import ModelProcess, ProcessWorker, start_processes
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
-from vita_e.runtime.robot_driver import DriverTick, RobotDriver
+from vita_e.runtime.robot_driver import DriverTick, RobotDriver, chunk_problem
 from vita_e.runtime.speech import SpeechChannel
 from vita_e.runtime.workers import (
     ChunkResult,
@@ -259,7 +259,9 @@ class Runtime:
         self._own_trace = None
         if isinstance(trace, (str, Path)):
             Path(trace).parent.mkdir(parents=True, exist_ok=True)
-            self._own_trace = open(trace, "w", encoding="utf-8")  # noqa: SIM115 - closed in close()
+            # line-buffered: each step is on disk as it is written, so a process that is
+            # killed leaves a trace that ends at its last whole step
+            self._own_trace = open(trace, "w", encoding="utf-8", buffering=1)  # noqa: SIM115 - closed in close()
             trace = self._own_trace
         self._trace = TraceWriter(trace, self.spec) if trace is not None else None
         self._workers: dict[str, ThreadWorker | ProcessWorker] = {}
@@ -641,6 +643,9 @@ class Runtime:
             event: ev.Event = ev.TaskComplete(job.model, c.epoch, result.end_text)  # type: ignore[arg-type]
         elif result.actions is None:
             return  # cancelled between two denoising steps
+        elif (problem := chunk_problem(result.actions, self.robot.embodiment.action_dim)) is not None:
+            # the model's fault, not the robot's: the core stops the arm and the standby takes over
+            event = ev.Fault(job.model, f"bad action chunk: {problem}")  # type: ignore[arg-type]
         else:
             self._chunks[(job.model, c.epoch, c.index)] = result
             event = ev.ChunkReady(job.model, c.epoch, c.index)  # type: ignore[arg-type]

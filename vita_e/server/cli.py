@@ -9,6 +9,7 @@ import os
 import signal
 import sys
 import threading
+import traceback
 from pathlib import Path
 
 from vita_e.errors import InputError, positive
@@ -110,11 +111,22 @@ def cmd_client(args: argparse.Namespace) -> int:
         record = client.run(seconds=args.seconds, timeline=timeline,
                             stop_when=lambda c: quit_.is_set())
     except ClientError as exc:
-        print(f"vita-e client: error: {exc}", file=sys.stderr)
+        client.close()  # the robot stopped; the record says why
+        client.record.crash = {"error": f"ClientError: {exc}"}
+        out = client.record.write(Path(args.out) / "client_record.json")
+        print(f"vita-e client: error: {exc} (record: {out})", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         client.close()
         record = client.record
+    except Exception as exc:  # a bug: the robot is stopped and the record kept all the same
+        client.close()
+        client.record.crash = {"error": f"{type(exc).__name__}: {exc}",
+                               "traceback": traceback.format_exc()}
+        out = client.record.write(Path(args.out) / "client_record.json")
+        print(f"vita-e client: failed: {type(exc).__name__}: {exc}; robot stopped; record: {out}",
+              file=sys.stderr)
+        return 1
     finally:
         robot.close()
     out = record.write(Path(args.out) / "client_record.json")

@@ -47,7 +47,7 @@ from vita_e.runtime.clock import (
     set_switch_interval,
     thaw_heap,
 )
-from vita_e.runtime.robot_driver import RobotDriver
+from vita_e.runtime.robot_driver import RobotDriver, chunk_problem
 from vita_e.scenario.schema import Step
 from vita_e.server import messages as m
 from vita_e.server.wire import ProtocolError, decode, encode
@@ -70,6 +70,7 @@ class ClientConfig:
     watchdog_ticks: int | None = None  # None: the server's metadata value
     silence_stop_category: int = 2  # server silent: controlled stop, power kept
     drop_stop_category: int = 1  # connection dropped: controlled stop, then power off
+    invalid_stop_category: int = 1  # a server message that is not valid (a bad chunk, a halt of an unknown category)
     reconnect: bool = True
     reconnect_every_s: float = 0.5
     connect_timeout_s: float = 5.0
@@ -93,6 +94,8 @@ class ClientRecord:
     decided_wall: dict[str, float] = field(default_factory=dict)  # id -> perf_counter
     at_rest: list[dict[str, Any]] = field(default_factory=list)  # robot stopped after a halt
     errors: list[dict[str, Any]] = field(default_factory=list)
+    reconnect_failures: list[dict[str, Any]] = field(default_factory=list)
+    crash: dict[str, str] | None = None  # what ended the client before its run's end: error (and traceback)
     successes: list[dict[str, Any]] = field(default_factory=list)
     moved_ticks: list[int] = field(default_factory=list)  # ticks an action was executed
     ticks: int = 0
@@ -103,6 +106,14 @@ class ClientRecord:
         p.parent.mkdir(parents=True, exist_ok=True)
         p.write_text(json.dumps(asdict(self), indent=1, default=str), encoding="utf-8")
         return p
+
+
+@dataclass(frozen=True, slots=True)
+class _Invalid:
+    """A server frame that failed validation, for the control loop to stop on."""
+
+    code: str
+    message: str
 
 
 class _Decisions:
@@ -140,7 +151,7 @@ class RobotClient:
         self._armed = False
         self.ready_tick: int | None = None  # the tick of the session's first state: a timeline starts there
         self._last_heard = time.perf_counter()
-        self._inbox: queue.SimpleQueue[BaseModel] = queue.SimpleQueue()
+        self._inbox: queue.SimpleQueue[BaseModel | _Invalid] = queue.SimpleQueue()
         self._report_items: list[m.ReportItem] = []  # sent with the next report
         self._awaiting_rest = False
         self._inputs: queue.SimpleQueue[tuple[str, str]] = queue.SimpleQueue()
@@ -226,9 +237,11 @@ class RobotClient:
                 continue
             try:
                 msg = m.parse_server(decode(frame))
-            except ProtocolError as exc:
-                self.record.errors.append({"t": round(self.t, 4), "code": exc.code,
-                                           "message": str(exc)})
+                if isinstance(msg, m.ChunkMsg) and self.metadata is not None and (
+                        problem := chunk_problem(msg.actions, self.metadata.action_dim)):
+                    raise ProtocolError("bad_chunk", f"chunk {msg.index} of loop {msg.epoch}: {problem}")
+            except ProtocolError as exc:  # the loop stops the robot on it: never fail moving
+                self._inbox.put(_Invalid(exc.code, str(exc)))
                 continue
             if isinstance(msg, m.StateMsg):  # only the session's heartbeat: an error
                 self._last_heard = time.perf_counter()  # reply is no sign of a live runtime
@@ -249,6 +262,7 @@ class RobotClient:
             self.connect()
         except ClientError as exc:
             log.info("reconnect failed: %s", exc)
+            self.record.reconnect_failures.append({"t": round(self.t, 4), "error": str(exc)})
         return True
 
     def _send(self, msg: BaseModel) -> None:
@@ -377,9 +391,13 @@ class RobotClient:
                 return
             self._apply(msg)
 
-    def _apply(self, msg: BaseModel) -> None:
+    def _apply(self, msg: BaseModel | _Invalid) -> None:
         t = round(self.t, 4)
-        if isinstance(msg, m.ChunkMsg):
+        if isinstance(msg, _Invalid):
+            self.record.errors.append({"t": t, "code": msg.code, "message": msg.message})
+            self._stop_on_its_own(self.config.invalid_stop_category,
+                                  f"invalid server message ({msg.code}): {msg.message}")
+        elif isinstance(msg, m.ChunkMsg):
             if self.estopped or self.tripped or self.task != (msg.model, msg.epoch):
                 why = ("e-stop latched" if self.estopped else
                        "watchdog tripped: waiting for a new task" if self.tripped else
@@ -456,14 +474,18 @@ class RobotClient:
             cause = f"server silent for more than {self.watchdog_ticks} ticks"
         else:
             return
-        self.tripped = True
-        self.task = None
-        self._halt(cat, f"watchdog: {cause}")
         self.record.watchdog.append({"t": round(self.t, 4), "tick": self.tick, "category": cat,
                                      "cause": cause})
-        self._report_items.append(m.ReportItem(type="local_stop", category=cat,
-                                               detail=f"watchdog: {cause}"))
-        self._echo(f"[watchdog] robot stopped: {cause}")
+        self._stop_on_its_own(cat, f"watchdog: {cause}")
+
+    def _stop_on_its_own(self, category: int, cause: str) -> None:
+        """Stop the robot without the server's word (watchdog, a message it cannot trust): no
+        chunk runs until the server starts a new task, and the server hears why."""
+        self.tripped = True
+        self.task = None
+        self._halt(category, cause)
+        self._report_items.append(m.ReportItem(type="local_stop", category=category, detail=cause))
+        self._echo(f"[robot stopped] {cause}")
 
     def _apply_inputs(self) -> None:
         while True:

@@ -64,6 +64,9 @@ class ServerConfig:
     max_connections: int = 64
     first_observation_s: float = 10.0  # a robot must send an image observation within this
     ping_s: float = 1.0  # websocket pings: a half-open connection is closed within ~3 s
+    # an observation's tick may not go back, nor jump ahead of the last one by more than this
+    # (5 s at 20 Hz): one absurd tick would otherwise hide every later observation
+    max_tick_jump: int = 100
 
 
 class _Conn:
@@ -317,7 +320,7 @@ class VitaServer:
                                  if s else "no session"))
             return
         if isinstance(msg, m.ObservationMsg):
-            why = self._bad_observation(msg)
+            why = self._bad_observation(msg) or self._bad_tick(s, msg.tick)
             if why:
                 conn.send(m.ErrorMsg(code="invalid", message=f"observation: {why}"))
                 return
@@ -333,6 +336,22 @@ class VitaServer:
                 s.post("say", (msg.text, msg.id))
         elif isinstance(msg, m.EStopMsg):
             s.post("estop" if msg.action == "press" else "estop_reset")
+
+    MAX_TICK = 2**40  # over 1,700 years at 20 Hz: a larger tick is no robot's count
+
+    def _bad_tick(self, session: RobotSession, tick: int) -> str:
+        """Observation ticks only go forward, by a bounded step (the client counts one a tick)."""
+        if tick > self.MAX_TICK:
+            return f"tick {tick} is past {self.MAX_TICK}"
+        if session.robot is None:
+            return ""  # the session's first observation sets where the count stands
+        last = session.robot.observe(render=False).tick
+        if tick < last:
+            return f"tick {tick} is before the last observation's tick {last}"
+        if tick - last > self.config.max_tick_jump:
+            return (f"tick {tick} jumps {tick - last} ticks past the last observation's tick "
+                    f"{last} (at most {self.config.max_tick_jump})")
+        return ""
 
     def _bad_observation(self, msg: m.ObservationMsg) -> str:
         """Shapes and cameras as the metadata says (else the runtime could not use it)."""
