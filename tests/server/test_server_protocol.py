@@ -268,3 +268,44 @@ def test_an_observation_tick_that_goes_back_or_jumps_is_refused_and_later_ones_s
         assert session.robot.observe(render=False).tick == 12
     finally:
         ws.close()
+
+
+def _costly_frames() -> dict[str, bytes]:
+    """Frames under the size limit whose objects would cost: a million empty lists or maps."""
+    n = 4 * 2**20 - 16
+    return {"flat": b"\xdd" + n.to_bytes(4, "big") + b"\x90" * n,  # one list of 4M lists
+            "nested": b"\xdc\x04\x00" + (b"\xdc\x04\x00" + b"\x90" * 1024) * 1024,
+            "maps": b"\xdc\x04\x00" + (b"\xdc\x04\x00" + b"\x80" * 1024) * 1024}
+
+
+@pytest.mark.parametrize("name", ["flat", "nested", "maps"])
+def test_a_frame_built_to_cost_is_refused_while_it_decodes_and_closes_its_connection(server, name):
+    frame = _costly_frames()[name]
+    ws, _ = _open(server.url)
+    ws.send(frame)
+    err = _error(ws)
+    assert err["code"] == "too_costly", err
+    with pytest.raises(ConnectionClosed) as info:
+        for _ in range(50):
+            ws.recv(timeout=5)
+    assert info.value.rcvd is not None and info.value.rcvd.code == 1009
+    _still_serving(server.url)
+
+
+def test_the_decoder_limits_count_lists_and_maps_however_they_nest() -> None:
+    from vita_e.server.wire import MAX_CONTAINERS, MAX_LIST_LEN, ProtocolError
+
+    for frame in _costly_frames().values():
+        with pytest.raises(ProtocolError) as info:
+            decode(frame)
+        assert info.value.code == "too_costly"
+    row = b"\xdc" + MAX_LIST_LEN.to_bytes(2, "big") + b"\x90" * MAX_LIST_LEN  # 1 + 1024 lists
+    assert 1 + 3 * (1 + MAX_LIST_LEN) <= MAX_CONTAINERS < 1 + 4 * (1 + MAX_LIST_LEN)
+    assert len(decode(b"\x93" + row * 3)) == 3  # within the budget: decoded
+    with pytest.raises(ProtocolError) as info:
+        decode(b"\x94" + row * 4)  # one row more: past it
+    assert info.value.code == "too_costly"
+    too_long = b"\xdc" + (MAX_LIST_LEN + 1).to_bytes(2, "big") + b"\xc0" * (MAX_LIST_LEN + 1)
+    with pytest.raises(ProtocolError) as info:
+        decode(too_long)
+    assert info.value.code == "too_costly"

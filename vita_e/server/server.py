@@ -225,7 +225,8 @@ class VitaServer:
                 except ProtocolError as exc:
                     self.stats.bad_frames += 1
                     if await self._bad(conn, exc.code, str(exc)):
-                        why = "closed: too many bad frames"
+                        why = ("closed: a frame too costly to decode" if exc.code == "too_costly"
+                               else "closed: too many bad frames")
                         break
                     continue
                 if isinstance(msg, m.OpenpiRequest):
@@ -278,6 +279,10 @@ class VitaServer:
         if conn.bad <= 10 or code not in conn.codes or conn.bad % 100 == 0:
             conn.codes.add(code)
             conn.send(m.ErrorMsg(code=code, message=message))
+        if code == "too_costly":  # a frame built to cost: no second one from this peer
+            await conn.close()
+            await conn.ws.close(1009, "frame too costly to decode")
+            return True
         if conn.bad > self.config.max_bad_frames:
             await conn.close()
             await conn.ws.close(1008, f"too many bad frames ({code})")

@@ -21,6 +21,14 @@ _DTYPES = frozenset(
     for size in sizes
 )
 MAX_ARRAY_DIMS = 8
+# What one frame may hold. Every message of the protocol is a small map: the largest lists are
+# a report's items (64) and an array's shape (8); images and arrays travel as bin. Without
+# these, 4 MiB of msgpack can be four million empty lists - a second and more of decoding in
+# the event loop, and hundreds of MB - so a frame past them is refused while it decodes.
+MAX_LIST_LEN = 1024  # items in one list
+MAX_MAP_LEN = 64  # keys in one map
+MAX_STR_LEN = 1 << 20  # bytes of one string
+MAX_CONTAINERS = 4096  # lists and maps in one frame, however they nest
 
 
 class ProtocolError(ValueError):
@@ -76,16 +84,48 @@ def _array_hook(obj: dict) -> Any:
     return np.frombuffer(data, dtype=dt).reshape(shape)
 
 
+class _Budget:
+    """Counts the frame's lists and maps as they are decoded; past the budget the decoding
+    stops (code ``too_costly``: the server closes such a connection)."""
+
+    __slots__ = ("left",)
+
+    def __init__(self) -> None:
+        self.left = MAX_CONTAINERS
+
+    def _spend(self) -> None:
+        self.left -= 1
+        if self.left < 0:
+            raise ProtocolError("too_costly", f"a frame holds at most {MAX_CONTAINERS} lists and maps")
+
+    def list_hook(self, items: list) -> list:
+        self._spend()
+        return items
+
+    def object_hook(self, obj: dict) -> Any:
+        self._spend()
+        return _array_hook(obj)
+
+
 def decode(frame: bytes | str) -> Any:
-    """The object in a frame; :class:`ProtocolError` if it is not msgpack we accept."""
+    """The object in a frame; :class:`ProtocolError` if it is not msgpack we accept (code
+    ``too_costly`` when it is past the limits above, ``malformed`` for anything else)."""
     if isinstance(frame, str):
         raise ProtocolError("text_frame", "frames are binary msgpack, not text")
+    budget = _Budget()
     try:
-        return msgpack.unpackb(frame, object_hook=_array_hook, raw=False,
-                               strict_map_key=False)
+        return msgpack.unpackb(frame, object_hook=budget.object_hook, list_hook=budget.list_hook,
+                               raw=False, strict_map_key=False, max_array_len=MAX_LIST_LEN,
+                               max_map_len=MAX_MAP_LEN, max_str_len=MAX_STR_LEN,
+                               max_bin_len=len(frame), max_ext_len=0)
     except ProtocolError:
         raise
-    except (ValueError, TypeError, msgpack.UnpackException, RecursionError) as exc:
+    except ValueError as exc:
+        if "exceeds max_" in str(exc):  # msgpack's own limits
+            raise ProtocolError("too_costly", f"frame past the limits: {exc}") from None
+        raise ProtocolError("malformed", f"not a msgpack frame: {type(exc).__name__}: {exc}"
+                            ) from None
+    except (TypeError, msgpack.UnpackException, RecursionError) as exc:
         raise ProtocolError("malformed", f"not a msgpack frame: {type(exc).__name__}: {exc}"
                             ) from None
 
