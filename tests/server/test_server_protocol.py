@@ -4,6 +4,8 @@ abuse the server keeps serving other clients. Every test is bounded in count and
 
 from __future__ import annotations
 
+import json
+import os
 import threading
 import urllib.error
 import urllib.request
@@ -62,7 +64,10 @@ def test_metadata_on_connect_and_healthz(server):
     assert meta["action_dim"] == 8 and meta["state_dim"] == 8 and meta["chunk_size"] == 16
     assert meta["control_hz"] == 20 and meta["spec_version"] == "1.0"
     with urllib.request.urlopen(f"http://127.0.0.1:{server.server.port}/healthz", timeout=5) as r:
-        assert r.status == 200 and r.read() == b"OK\n"
+        assert r.status == 200
+        health = json.loads(r.read())
+    assert health["ok"] and health["max_connections"] == 64 and health["robot_attached"] is False
+    assert health["connections"] >= 0
 
 
 @pytest.mark.parametrize("frame, code", [
@@ -309,3 +314,117 @@ def test_the_decoder_limits_count_lists_and_maps_however_they_nest() -> None:
     with pytest.raises(ProtocolError) as info:
         decode(too_long)
     assert info.value.code == "too_costly"
+
+
+def _health(st) -> dict:
+    with urllib.request.urlopen(f"http://127.0.0.1:{st.server.port}/healthz", timeout=5) as r:
+        return json.loads(r.read())
+
+
+def _closed_with(ws) -> tuple[int, str]:
+    with pytest.raises(ConnectionClosed) as info:
+        for _ in range(1000):
+            ws.recv(timeout=10)
+    assert info.value.rcvd is not None
+    return info.value.rcvd.code, info.value.rcvd.reason
+
+
+def test_one_host_holds_at_most_its_share_of_the_connections(tmp_path):
+    with ServerThread(make_server(tmp_path, max_per_peer=4)) as st:
+        held = [connect(st.url, open_timeout=5, legacy=True) for _ in range(4)]
+        extra = connect(st.url, open_timeout=5, legacy=True)
+        code, reason = _closed_with(extra)
+        assert code == 1013 and "too many connections from 127.0.0.1" in reason
+        assert st.server.stats.refused_peers == 1
+        held.pop().close()
+        for _ in range(100):  # the server sees the close
+            if _health(st)["connections"] == 3:
+                break
+            threading.Event().wait(0.02)
+        _still_serving(st.url)  # a slot of this host is free again
+        for ws in held:
+            ws.close()
+
+
+def test_idle_connections_cannot_lock_out_the_robot_and_are_closed_without_a_hello(tmp_path, robot):
+    """A full server of connections that never say anything: the robot gets in (the oldest
+    silent one makes room), and each silent one is closed at the hello timeout. Those that
+    said hello keep their slots."""
+    from vita_e.server.client import ClientConfig, RobotClient
+
+    timeout_s = 3.0
+    with ServerThread(make_server(tmp_path, max_connections=8, hello_timeout_s=timeout_s)) as st:
+        idle = [connect(st.url, open_timeout=5, legacy=True) for _ in range(8)]
+        for ws in idle[-3:]:
+            decode(ws.recv(timeout=5))  # the metadata
+            ws.send(encode({"kind": "hello", "role": "observer"}))
+        for _ in range(100):
+            if len(st.server._silent) == 5:
+                break
+            threading.Event().wait(0.02)
+        assert _health(st)["connections"] == 8
+        c = RobotClient(robot, ClientConfig(url=st.url, reconnect=False))
+        c.connect()  # the server is full: the oldest silent connection makes room
+        assert _closed_with(idle[0])[0] == 1013
+        record = c.run(seconds=0.5)
+        assert c.ready_tick is not None and not record.errors and not record.watchdog
+        for ws in idle[1:5]:  # the other silent ones: closed at the hello timeout
+            code, reason = _closed_with(ws)
+            assert code == 1008 and "no hello" in reason
+        assert st.server.stats.silent_closed == 5
+        for ws in idle[-3:]:  # the observers are still served
+            ws.send(encode({"kind": "bogus"}))
+            assert _error(ws)["code"] == "unknown_kind"
+            ws.close()
+
+
+def test_two_authorization_headers_are_a_bad_request_not_a_server_error(tmp_path):
+    from websockets.datastructures import Headers
+
+    with ServerThread(make_server(tmp_path, api_key="s3cret")) as st:
+        headers = Headers()
+        headers["Authorization"] = "Api-Key s3cret"
+        headers["Authorization"] = "Api-Key other"
+        with pytest.raises(InvalidStatus) as info:
+            connect(st.url, open_timeout=5, legacy=True, additional_headers=headers)
+        assert info.value.response.status_code == 400
+        _still_serving(st.url, additional_headers={"Authorization": "Api-Key s3cret"})
+
+
+def test_a_non_loopback_address_needs_a_key_unless_insecure_is_said(tmp_path):
+    import subprocess
+    import sys
+
+    def serve(*args: str) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "vita_e", "serve", "--port", "70000", *args],
+                              capture_output=True, text=True, timeout=60,
+                              env={k: v for k, v in os.environ.items() if k != "VITA_E_API_KEY"})
+
+    r = serve("--host", "0.0.0.0")
+    assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "Traceback" not in r.stderr
+    assert "--host 0.0.0.0: a non-loopback address needs an API key" in r.stderr
+    empty = tmp_path / "key"
+    empty.write_text("\n")
+    r = serve("--host", "0.0.0.0", "--api-key-file", str(empty))
+    assert r.returncode == 2 and f"--api-key-file {empty}: the file is empty" in r.stderr
+    # with a key (from the file), or with --insecure, it gets as far as the next check
+    empty.write_text("s3cret\n")
+    for args in (("--api-key-file", str(empty)), ("--insecure",)):
+        r = serve("--host", "0.0.0.0", *args)
+        assert r.returncode == 2 and "--port 70000" in r.stderr, r.stderr
+
+
+def test_the_api_key_comes_from_a_file_the_flag_or_the_environment(tmp_path, monkeypatch):
+    import argparse
+
+    from vita_e.server.cli import _api_key
+
+    key = tmp_path / "key"
+    key.write_text("from-file\nignored\n")
+    monkeypatch.setenv("VITA_E_API_KEY", "from-env")
+    ns = argparse.Namespace
+    assert _api_key(ns(api_key_file=str(key), api_key="from-flag")) == "from-file"
+    assert _api_key(ns(api_key_file=None, api_key="from-flag")) == "from-flag"
+    assert _api_key(ns(api_key_file=None, api_key=None)) == "from-env"
+    monkeypatch.delenv("VITA_E_API_KEY")
+    assert _api_key(ns(api_key_file=None, api_key=None)) is None

@@ -21,6 +21,32 @@ def _port(v: int) -> int:
     return v
 
 
+def _loopback(host: str) -> bool:
+    import ipaddress
+
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:  # a host name: it may resolve to anything
+        return False
+
+
+def _api_key(args: argparse.Namespace) -> str | None:
+    """The key from --api-key-file (its first line), --api-key, or VITA_E_API_KEY. A key on
+    the command line is visible to every user in ``ps``: the file or the variable keep it out."""
+    path = getattr(args, "api_key_file", None)
+    if path:
+        try:
+            key = Path(path).read_text(encoding="utf-8").strip().splitlines()
+        except OSError as exc:
+            raise InputError(f"--api-key-file {path}: cannot read ({exc.strerror or exc})") from None
+        if not key or not key[0].strip():
+            raise InputError(f"--api-key-file {path}: the file is empty")
+        return key[0].strip()
+    return args.api_key or os.environ.get("VITA_E_API_KEY") or None
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     import asyncio
 
@@ -34,9 +60,13 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     logging.getLogger("websockets").setLevel(logging.WARNING)
-    api_key = args.api_key or os.environ.get("VITA_E_API_KEY") or None
-    if args.host not in ("127.0.0.1", "localhost", "::1") and not api_key:
-        print(f"vita-e serve: warning: listening on {args.host} without an API key",
+    api_key = _api_key(args)
+    if not _loopback(args.host) and not api_key:
+        if not args.insecure:
+            raise InputError(f"--host {args.host}: a non-loopback address needs an API key "
+                             "(--api-key-file FILE or VITA_E_API_KEY); --insecure to serve "
+                             "without one")
+        print(f"vita-e serve: warning: listening on {args.host} without an API key (--insecure)",
               file=sys.stderr)
     spec = load_spec(args.spec) if args.spec else load_spec()
     emb = PANDA
@@ -97,9 +127,7 @@ def cmd_client(args: argparse.Namespace) -> int:
         if args.seconds is None:  # a timeline whose trigger never holds still ends
             args.seconds = scn.max_seconds
     robot = MujocoRobot(make_scene(objects, seed))
-    client = RobotClient(robot, ClientConfig(url=args.server, api_key=args.api_key
-                                             or os.environ.get("VITA_E_API_KEY") or None,
-                                             echo=True))
+    client = RobotClient(robot, ClientConfig(url=args.server, api_key=_api_key(args), echo=True))
     try:
         client.connect()
         print(f"vita-e client: connected to {args.server}; robot {robot.embodiment.name}, "
@@ -165,7 +193,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--host", default="127.0.0.1", help="bind address (default: loopback only)")
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--api-key", default=None,
-                   help="require 'Authorization: Api-Key KEY' (or set VITA_E_API_KEY)")
+                   help="require 'Authorization: Api-Key KEY' (visible in ps: prefer "
+                        "--api-key-file or VITA_E_API_KEY)")
+    p.add_argument("--api-key-file", default=None, metavar="FILE",
+                   help="read the API key from the first line of FILE")
+    p.add_argument("--insecure", action="store_true",
+                   help="allow a non-loopback --host without an API key (default: refused)")
     p.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     p.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     p.add_argument("--spec", default=None, help="interaction spec YAML (default: shipped)")
@@ -186,7 +219,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     c = sub.add_parser("client", help="a 20 Hz robot client for a VITA-E server")
     c.add_argument("--robot", default="mujoco")
     c.add_argument("--server", default="ws://127.0.0.1:8000")
-    c.add_argument("--api-key", default=None)
+    c.add_argument("--api-key", default=None,
+                   help="the server's API key (visible in ps: prefer --api-key-file or "
+                        "VITA_E_API_KEY)")
+    c.add_argument("--api-key-file", default=None, metavar="FILE",
+                   help="read the API key from the first line of FILE")
     c.add_argument("--timeline", default=None,
                    help="a scenario file (spec/scenarios/*.yaml): its scene and timeline "
                         "(default: the three-object scene, utterances from stdin)")

@@ -19,6 +19,7 @@ import asyncio
 import contextlib
 import hmac
 import http
+import json
 import logging
 import threading
 import time
@@ -62,11 +63,20 @@ class ServerConfig:
     image_shape: tuple[int, int, int] = (224, 224, 3)
     cameras: tuple[str, ...] = ("front",)  # the controller reads "front"
     max_connections: int = 64
+    max_per_peer: int = 16  # connections from one address (one host cannot take every slot)
+    # a connection must send its first valid message (a hello, or an openpi request) within
+    # this; until it has, it holds its slot only until the server is full and someone else asks
+    hello_timeout_s: float = 5.0
     first_observation_s: float = 10.0  # a robot must send an image observation within this
     ping_s: float = 1.0  # websocket pings: a half-open connection is closed within ~3 s
     # an observation's tick may not go back, nor jump ahead of the last one by more than this
     # (5 s at 20 Hz): one absurd tick would otherwise hide every later observation
     max_tick_jump: int = 100
+
+
+def _peer_host(ws: ServerConnection) -> str:
+    address = ws.remote_address
+    return str(address[0]) if isinstance(address, tuple) and address else str(address)
 
 
 class _Conn:
@@ -124,6 +134,8 @@ class ServerStats:
     refused_robots: int = 0
     bad_frames: int = 0
     rate_limited: int = 0
+    refused_peers: int = 0  # over the per-peer limit
+    silent_closed: int = 0  # said nothing valid: timed out, or made room when the server was full
 
 
 class VitaServer:
@@ -148,6 +160,8 @@ class VitaServer:
         self._observers: set[_Conn] = set()
         self._sessions = 0
         self._open = 0
+        self._per_peer: dict[str, int] = {}
+        self._silent: dict[_Conn, None] = {}  # connections without a valid message yet, oldest first
         self.stats = ServerStats()
         self.port: int | None = None
         self._stop: asyncio.Event | None = None
@@ -190,10 +204,17 @@ class VitaServer:
     # ---- HTTP side: /healthz and the API key ------------------------------------------
     def _process_request(self, connection: ServerConnection, request: Any) -> Any:
         if request.path == "/healthz":
-            return connection.respond(http.HTTPStatus.OK, "OK\n")
+            health = {"ok": True, "connections": self._open,
+                      "max_connections": self.config.max_connections,
+                      "robot_attached": self._session_conn is not None}
+            return connection.respond(http.HTTPStatus.OK, json.dumps(health) + "\n")
         key = self.config.api_key
         if key:
-            given = request.headers.get("Authorization", "")
+            values = request.headers.get_all("Authorization")
+            if len(values) > 1:
+                return connection.respond(http.HTTPStatus.BAD_REQUEST,
+                                          "one Authorization header, not several\n")
+            given = values[0] if values else ""
             if not hmac.compare_digest(given.encode(), f"Api-Key {key}".encode()):
                 return connection.respond(http.HTTPStatus.UNAUTHORIZED,
                                           "missing or wrong API key\n")
@@ -203,12 +224,21 @@ class VitaServer:
     async def _handler(self, ws: ServerConnection) -> None:
         loop = asyncio.get_running_loop()
         self.stats.connections += 1
-        if self._open >= self.config.max_connections:
+        peer = _peer_host(ws)
+        if self._per_peer.get(peer, 0) >= self.config.max_per_peer:
+            self.stats.refused_peers += 1
+            await ws.close(1013, f"too many connections from {peer} "
+                                 f"({self.config.max_per_peer})")
+            return
+        if self._open >= self.config.max_connections and not await self._evict_a_silent_one():
             await ws.close(1013, f"server full ({self.config.max_connections} connections)")
             return
         self._open += 1
+        self._per_peer[peer] = self._per_peer.get(peer, 0) + 1
         conn = _Conn(ws, loop, self.config)
+        self._silent[conn] = None  # until its first valid message
         conn.put(self._metadata_frame)
+        silence = loop.call_later(self.config.hello_timeout_s, self._no_hello, conn)
         role: str | None = None
         why = "closed by the client"
         try:
@@ -229,6 +259,9 @@ class VitaServer:
                                else "closed: too many bad frames")
                         break
                     continue
+                if conn in self._silent:  # it has spoken: its slot is its own
+                    del self._silent[conn]
+                    silence.cancel()
                 if isinstance(msg, m.OpenpiRequest):
                     await self._openpi(conn, msg)
                 elif isinstance(msg, m.Hello):
@@ -265,12 +298,35 @@ class VitaServer:
         except ConnectionClosed as exc:
             why = f"connection dropped ({exc.rcvd.code if exc.rcvd else 'no close frame'})"
         finally:
+            silence.cancel()
+            self._silent.pop(conn, None)
             self._open -= 1
+            self._per_peer[peer] -= 1
+            if not self._per_peer[peer]:
+                del self._per_peer[peer]
             self._observers.discard(conn)
             if role == "robot" and self._session_conn is conn and self.session is not None:
                 self.session.lost(why)
                 self._session_conn = None
             await conn.close()
+
+    def _no_hello(self, conn: _Conn) -> None:
+        """The hello timeout: a connection that never said anything valid is closed."""
+        if conn in self._silent:
+            self.stats.silent_closed += 1
+            asyncio.ensure_future(conn.ws.close(
+                1008, f"no hello within {self.config.hello_timeout_s:g} s"))
+
+    async def _evict_a_silent_one(self) -> bool:
+        """The server is full: close the oldest connection that has said nothing valid yet, so
+        that idle connections cannot lock the robot and every client out."""
+        if not self._silent:
+            return False
+        oldest = next(iter(self._silent))
+        del self._silent[oldest]
+        self.stats.silent_closed += 1
+        await oldest.ws.close(1013, "server full: closing connections that said nothing")
+        return True
 
     async def _bad(self, conn: _Conn, code: str, message: str) -> bool:
         """Reply with an error; True when the connection has had enough and is closed."""
