@@ -16,20 +16,23 @@ import contextlib
 
 import pytest  # noqa: E402
 
-from tests.runtime.conftest import SMALL, scripted_models  # noqa: E402
-from vita_e.fsm.spec import load_spec  # noqa: E402
+from tests.runtime.conftest import SMALL, WIDE_DEADLINES, WIDE_PACE_TICKS, scripted_models  # noqa: E402
 from vita_e.robot.embodiment import PANDA  # noqa: E402
 from vita_e.robot.scene import make_scene  # noqa: E402
 from vita_e.robot.sim import MujocoRobot  # noqa: E402
+from vita_e.runtime import RuntimeConfig  # noqa: E402
 from vita_e.server.server import ServerConfig, ServerThread, VitaServer  # noqa: E402
 
 
 def make_server(tmp: Path, **cfg) -> VitaServer:
+    """A server of scripted models under the spec with wide deadlines (the transport is under
+    test, not how fast a loaded machine decides: see tests.runtime.conftest.spec_with_deadlines)."""
     from vita_e.server.plain_policy import PlainPolicy, PolicyShape
 
     policy = PlainPolicy(scripted_models()[0], PolicyShape((32, 32, 3), 8, 8, 16))
-    return VitaServer(scripted_models(), load_spec(), PANDA, policy=policy,
-                      config=ServerConfig(port=0, out_dir=tmp, image_shape=(32, 32, 3), **cfg))
+    return VitaServer(scripted_models(), WIDE_DEADLINES, PANDA, policy=policy,
+                      config=ServerConfig(port=0, out_dir=tmp, image_shape=(32, 32, 3), **cfg),
+                      runtime_config=RuntimeConfig(clock="real", chunk_pace_ticks=WIDE_PACE_TICKS))
 
 
 @pytest.fixture

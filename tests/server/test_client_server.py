@@ -186,15 +186,18 @@ def test_images_are_rendered_off_the_loop_and_a_dead_camera_stops_the_robot(serv
 
 def test_process_workers_are_started_once_shared_by_sessions_and_replaced_if_one_died(
         tmp_path, robot):
+    from tests.runtime.conftest import WIDE_DEADLINES, WIDE_PACE_TICKS
     from tests.server.conftest import scripted_models
-    from vita_e.fsm.spec import load_spec
     from vita_e.robot.embodiment import PANDA
     from vita_e.runtime import RuntimeConfig
     from vita_e.server.server import ServerConfig, VitaServer
 
-    server = VitaServer(scripted_models(), load_spec(), PANDA,
+    # wide deadlines: a decision a loaded machine made in more than 4 ticks was a "failed"
+    # turn, and this test failed once under load (it is about the children, not the deadline)
+    server = VitaServer(scripted_models(), WIDE_DEADLINES, PANDA,
                         config=ServerConfig(port=0, out_dir=tmp_path, image_shape=(32, 32, 3)),
-                        runtime_config=RuntimeConfig(clock="real", workers="process"))
+                        runtime_config=RuntimeConfig(clock="real", workers="process",
+                                                     chunk_pace_ticks=WIDE_PACE_TICKS))
     first = server.live_processes()
     assert first is not None and all(p.alive for p in first.values())  # warm before serving
     pids = {k: p.process.pid for k, p in first.items()}

@@ -229,6 +229,9 @@ def test_a_robot_observation_of_the_wrong_shape_is_refused(server):
         ws.send(encode({**bad, "velocity": np.zeros(7, np.float32),
                         "images": {"back": np.zeros((32, 32, 3), np.uint8)}}))
         assert "unknown camera" in _error(ws)["message"]
+        ws.send(encode({**bad, "velocity": np.zeros(7, np.float32),
+                        "images": {"front": np.zeros((64, 64, 3), np.uint8)}}))
+        assert "image_shape [32, 32, 3], got uint8 [64, 64, 3]" in _error(ws)["message"]
     finally:
         ws.close()
 

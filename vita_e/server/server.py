@@ -423,8 +423,9 @@ class VitaServer:
         for cam, img in msg.images.items():
             if cam not in self.config.cameras:
                 return f"unknown camera {cam[:40]!r}; cameras: {', '.join(self.config.cameras)}"
-            if img.dtype != np.uint8 or img.ndim != 3 or img.shape[2] != 3:
-                return f"image {cam!r} must be HxWx3 uint8, got {img.dtype} {list(img.shape)}"
+            if img.dtype != np.uint8 or tuple(img.shape) != tuple(self.config.image_shape):
+                return (f"image {cam!r} must be uint8 of the metadata's image_shape "
+                        f"{list(self.config.image_shape)}, got {img.dtype} {list(img.shape)}")
         if msg.images and "front" not in msg.images:
             return "the images must include 'front' (the camera the controller reads)"
         return ""
