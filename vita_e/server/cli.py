@@ -56,7 +56,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from vita_e.scenario.cli import stop_options
     from vita_e.scenario.runner import load_models
     from vita_e.server.plain_policy import PlainPolicy, PolicyShape
-    from vita_e.server.server import ServerConfig, VitaServer
+    from vita_e.server.server import ServerConfig, VitaServer, tls_context
 
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
     logging.getLogger("websockets").setLevel(logging.WARNING)
@@ -77,7 +77,13 @@ def cmd_serve(args: argparse.Namespace) -> int:
         rate_burst=2 * int(args.rate_limit),
         observation_hz=float(positive(args.observation_hz, "--observation-hz", 1000)),
         watchdog_ticks=positive(args.watchdog_ticks, "--watchdog-ticks", 1000),
-        out_dir=Path(args.out), audio=args.audio)
+        out_dir=Path(args.out), audio=args.audio,
+        tls_cert=Path(args.tls_cert) if args.tls_cert else None,
+        tls_key=Path(args.tls_key) if args.tls_key else None)
+    try:  # the files are checked before the models load, not half a minute later
+        tls_context(config.tls_cert, config.tls_key)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
     models = load_models(args.controller, args.expert)
     policy_instance = load_models(args.controller, args.expert)[0]
     dim = len(emb.joint_names) + 1
@@ -96,9 +102,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
         while not ready.is_set() and not task.done():
             await asyncio.sleep(0.05)
         if ready.is_set():
-            print(f"vita-e serve: ws://{config.host}:{server.port} (healthz: "
-                  f"http://{config.host}:{server.port}/healthz); sessions in {config.out_dir}/",
-                  flush=True)
+            http_scheme = "https" if server.scheme == "wss" else "http"
+            print(f"vita-e serve: {server.scheme}://{config.host}:{server.port} (healthz: "
+                  f"{http_scheme}://{config.host}:{server.port}/healthz); sessions in "
+                  f"{config.out_dir}/", flush=True)
         await task
 
     try:
@@ -127,7 +134,8 @@ def cmd_client(args: argparse.Namespace) -> int:
         if args.seconds is None:  # a timeline whose trigger never holds still ends
             args.seconds = scn.max_seconds
     robot = MujocoRobot(make_scene(objects, seed))
-    client = RobotClient(robot, ClientConfig(url=args.server, api_key=_api_key(args), echo=True))
+    client = RobotClient(robot, ClientConfig(url=args.server, api_key=_api_key(args), echo=True,
+                                             ca_file=args.ca_file))
     try:
         client.connect()
         print(f"vita-e client: connected to {args.server}; robot {robot.embodiment.name}, "
@@ -197,6 +205,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "--api-key-file or VITA_E_API_KEY)")
     p.add_argument("--api-key-file", default=None, metavar="FILE",
                    help="read the API key from the first line of FILE")
+    p.add_argument("--tls-cert", default=None, metavar="PEM",
+                   help="serve wss:// with this certificate chain (with --tls-key)")
+    p.add_argument("--tls-key", default=None, metavar="PEM", help="the certificate's private key")
     p.add_argument("--insecure", action="store_true",
                    help="allow a non-loopback --host without an API key (default: refused)")
     p.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
@@ -224,6 +235,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "VITA_E_API_KEY)")
     c.add_argument("--api-key-file", default=None, metavar="FILE",
                    help="read the API key from the first line of FILE")
+    c.add_argument("--ca-file", default=None, metavar="PEM",
+                   help="wss://: trust this CA or self-signed certificate (default: the system's)")
     c.add_argument("--timeline", default=None,
                    help="a scenario file (spec/scenarios/*.yaml): its scene and timeline "
                         "(default: the three-object scene, utterances from stdin)")

@@ -26,6 +26,7 @@ import contextlib
 import json
 import logging
 import queue
+import ssl
 import threading
 import time
 from collections.abc import Callable
@@ -76,6 +77,7 @@ class ClientConfig:
     connect_timeout_s: float = 5.0
     ensemble: int = 3
     echo: bool = False  # print what the robot says and does
+    ca_file: str | None = None  # wss://: the CA (or self-signed certificate) to trust, PEM (None: the system's)
 
 
 @dataclass
@@ -167,8 +169,15 @@ class RobotClient:
         """Open the connection, read the metadata, say hello as the robot."""
         headers = {"Authorization": f"Api-Key {self.config.api_key}"} if self.config.api_key \
             else None
+        tls = None
+        if self.config.url.startswith("wss://"):
+            try:
+                tls = ssl.create_default_context(cafile=self.config.ca_file)
+            except (OSError, ssl.SSLError) as exc:
+                raise ClientError(f"--ca-file {self.config.ca_file}: cannot load it "
+                                  f"({getattr(exc, 'strerror', None) or exc})") from None
         try:
-            ws = connect(self.config.url, additional_headers=headers, compression=None,
+            ws = connect(self.config.url, additional_headers=headers, compression=None, ssl=tls,
                          open_timeout=self.config.connect_timeout_s, max_size=16 * 2**20,
                          close_timeout=1.0, legacy=True)
         except InvalidStatus as exc:

@@ -21,6 +21,7 @@ import hmac
 import http
 import json
 import logging
+import ssl
 import threading
 import time
 from collections.abc import Sequence
@@ -72,6 +73,25 @@ class ServerConfig:
     # an observation's tick may not go back, nor jump ahead of the last one by more than this
     # (5 s at 20 Hz): one absurd tick would otherwise hide every later observation
     max_tick_jump: int = 100
+    # TLS (wss://): a certificate chain and its private key, PEM files; both or neither
+    tls_cert: Path | None = None
+    tls_key: Path | None = None
+
+
+def tls_context(cert: Path | None, key: Path | None) -> ssl.SSLContext | None:
+    """The server's TLS context (None: plain ws://); bad files are a ValueError naming them."""
+    if cert is None and key is None:
+        return None
+    if cert is None or key is None:
+        raise ValueError("TLS needs both a certificate and its key (--tls-cert and --tls-key)")
+    ctx = ssl.SSLContext(ssl.PROTOCOL_TLS_SERVER)
+    ctx.minimum_version = ssl.TLSVersion.TLSv1_2
+    try:
+        ctx.load_cert_chain(cert, key)
+    except (OSError, ssl.SSLError) as exc:
+        raise ValueError(f"--tls-cert {cert} / --tls-key {key}: cannot load them "
+                         f"({getattr(exc, 'strerror', None) or exc})") from None
+    return ctx
 
 
 def _peer_host(ws: ServerConnection) -> str:
@@ -450,17 +470,21 @@ class VitaServer:
         conn.put(encode(out))
 
     # ---- running -----------------------------------------------------------------------
+    @property
+    def scheme(self) -> str:
+        return "wss" if self.config.tls_cert is not None else "ws"
+
     async def serve(self, ready: threading.Event | None = None) -> None:
         self._loop = asyncio.get_running_loop()
         self._stop = asyncio.Event()
-        async with serve(self._handler, self.config.host, self.config.port,
+        async with serve(self._handler, self.config.host, self.config.port, ssl=tls_context(self.config.tls_cert, self.config.tls_key),
                          process_request=self._process_request, compression=None,
                          max_size=self.config.max_message_bytes, max_queue=64,
                          ping_interval=self.config.ping_s, ping_timeout=2 * self.config.ping_s,
                          close_timeout=2.0) as server:
             sock = next(iter(server.sockets))
             self.port = sock.getsockname()[1]
-            log.info("serving on ws://%s:%d", self.config.host, self.port)
+            log.info("serving on %s://%s:%d", self.scheme, self.config.host, self.port)
             if ready is not None:
                 ready.set()
             await self._stop.wait()
@@ -497,7 +521,7 @@ class ServerThread:
 
     @property
     def url(self) -> str:
-        return f"ws://{self.server.config.host}:{self.server.port}"
+        return f"{self.server.scheme}://{self.server.config.host}:{self.server.port}"
 
     def __exit__(self, *exc: object) -> None:
         self.server.shutdown()
