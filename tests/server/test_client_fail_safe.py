@@ -129,3 +129,16 @@ def test_a_frame_the_client_cannot_validate_stops_the_robot_and_is_recorded(robo
                for it in f.get("items", [])]
     assert any(it.get("type") == "local_stop" and "invalid server message" in it.get("detail", "")
                for it in reports)  # the server hears why: its core stops the task too
+
+
+def test_the_client_says_when_an_utterance_went_unheard_and_why_the_robot_stopped(robot, capsys):
+    """Applied by hand, as they would arrive (no server needed to show what is printed)."""
+    c = RobotClient(robot, ClientConfig(url="ws://127.0.0.1:9", echo=True))
+    c._apply(m.DecisionMsg(uid=1, id="u1", outcome="failed"))
+    c._apply(m.DecisionMsg(uid=2, id="u2", outcome="answered"))
+    c._apply(m.HaltMsg(category=1, reason="fault"))
+    out = capsys.readouterr().out.splitlines()
+    assert any("[not heard] utterance u1: its model failed" in line for line in out)
+    assert not any("u2" in line for line in out)
+    assert any("[robot stopped] by the server (category 1): fault" in line for line in out)
+    assert c.record.decisions == {"u1": "failed", "u2": "answered"}

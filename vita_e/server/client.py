@@ -110,6 +110,11 @@ class ClientRecord:
         return p
 
 
+# a decision that leaves an utterance without an answer or an action because its model failed
+# (a fault, a deadline); a turn that a newer utterance superseded is the user's own doing
+UNHEARD_OUTCOMES = ("failed",)
+
+
 @dataclass(frozen=True, slots=True)
 class _Invalid:
     """A server frame that failed validation, for the control loop to stop on."""
@@ -419,6 +424,7 @@ class RobotClient:
         elif isinstance(msg, m.HaltMsg):
             self._halt(msg.category, f"server: {msg.reason}")
             self.task = None
+            self._echo(f"[robot stopped] by the server (category {msg.category}): {msg.reason}")
         elif isinstance(msg, m.TaskMsg):
             if self.estopped:  # in flight when the e-stop was pressed: never resume on it
                 self.record.refused_chunks.append({"t": t, "epoch": msg.epoch, "index": None,
@@ -459,6 +465,8 @@ class RobotClient:
         elif isinstance(msg, m.DecisionMsg):
             self.record.decisions[msg.id or str(msg.uid)] = msg.outcome
             self.record.decided_wall[msg.id or str(msg.uid)] = time.perf_counter()
+            if msg.outcome in UNHEARD_OUTCOMES:  # said, and nothing came of it: the user must know
+                self._echo(f"[not heard] utterance {msg.id or msg.uid}: its model {msg.outcome}")
         elif isinstance(msg, m.ErrorMsg):
             self.record.errors.append({"t": t, "code": msg.code, "message": msg.message})
             log.warning("server error %s: %s", msg.code, msg.message)
