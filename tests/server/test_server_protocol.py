@@ -431,3 +431,27 @@ def test_the_api_key_comes_from_a_file_the_flag_or_the_environment(tmp_path, mon
     assert _api_key(ns(api_key_file=None, api_key=None)) == "from-env"
     monkeypatch.delenv("VITA_E_API_KEY")
     assert _api_key(ns(api_key_file=None, api_key=None)) is None
+
+
+def test_bad_frames_are_logged_as_json_lines_and_a_flood_is_not(server, caplog):
+    import logging
+
+    caplog.set_level(logging.WARNING, logger="vita_e.server")
+    ws, _ = _open(server.url)
+    try:
+        for _ in range(40):
+            ws.send(encode({"kind": "bogus"}))
+        ws.send(b"\xc1 not msgpack")
+        assert _error(ws)["code"] in ("unknown_kind", "malformed")
+        for _ in range(200):  # every reply, so every log line, is out
+            if sum(1 for r in caplog.records if "malformed" in r.getMessage()):
+                break
+            threading.Event().wait(0.01)
+    finally:
+        ws.close()
+    events = [json.loads(r.getMessage()) for r in caplog.records if r.name == "vita_e.server"
+              and r.getMessage().startswith("{")]
+    bad = [e for e in events if e["event"] == "bad_frame"]
+    assert {e["code"] for e in bad} == {"unknown_kind", "malformed"}
+    assert all(e["peer"] == "127.0.0.1" for e in bad)
+    assert len(bad) == 11  # the first ten, then one for the new code: 41 frames, 11 lines

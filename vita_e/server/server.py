@@ -78,6 +78,13 @@ class ServerConfig:
     tls_key: Path | None = None
 
 
+def log_event(event: str, **fields: Any) -> None:
+    """One JSON line per refusal, bad frame or closed connection (``vita_e.server`` logger):
+    what an operator greps for and a log pipeline parses. Callers rate-limit what a flood
+    could repeat."""
+    log.warning("%s", json.dumps({"event": event, **fields}, default=str))
+
+
 def tls_context(cert: Path | None, key: Path | None) -> ssl.SSLContext | None:
     """The server's TLS context (None: plain ws://); bad files are a ValueError naming them."""
     if cert is None and key is None:
@@ -103,8 +110,9 @@ class _Conn:
     """One connection's outbox: frames put from any thread, sent in order by one task."""
 
     def __init__(self, ws: ServerConnection, loop: asyncio.AbstractEventLoop,
-                 config: ServerConfig) -> None:
+                 config: ServerConfig, peer: str = "") -> None:
         self.ws = ws
+        self.peer = peer
         self.loop = loop
         self.queue: asyncio.Queue[bytes | str | None] = asyncio.Queue()
         self.limit = 0  # frames waiting before new ones are dropped (0: never; observers 256)
@@ -247,15 +255,18 @@ class VitaServer:
         peer = _peer_host(ws)
         if self._per_peer.get(peer, 0) >= self.config.max_per_peer:
             self.stats.refused_peers += 1
+            if self.stats.refused_peers <= 10 or self.stats.refused_peers % 100 == 0:
+                log_event("refused", peer=peer, why="per-peer limit", count=self.stats.refused_peers)
             await ws.close(1013, f"too many connections from {peer} "
                                  f"({self.config.max_per_peer})")
             return
         if self._open >= self.config.max_connections and not await self._evict_a_silent_one():
+            log_event("refused", peer=peer, why="server full")
             await ws.close(1013, f"server full ({self.config.max_connections} connections)")
             return
         self._open += 1
         self._per_peer[peer] = self._per_peer.get(peer, 0) + 1
-        conn = _Conn(ws, loop, self.config)
+        conn = _Conn(ws, loop, self.config, peer)
         self._silent[conn] = None  # until its first valid message
         conn.put(self._metadata_frame)
         silence = loop.call_later(self.config.hello_timeout_s, self._no_hello, conn)
@@ -293,6 +304,7 @@ class VitaServer:
                         self._observers.add(conn)
                     elif self._session_conn is not None:  # a live robot connection
                         self.stats.refused_robots += 1
+                        log_event("refused", peer=conn.peer, why="a robot is already attached")
                         await conn.refuse("robot_attached", "a robot client is already attached;"
                                           " one at a time (connect as an observer to watch)",
                                           1013, "a robot client is already attached")
@@ -334,6 +346,8 @@ class VitaServer:
         """The hello timeout: a connection that never said anything valid is closed."""
         if conn in self._silent:
             self.stats.silent_closed += 1
+            if self.stats.silent_closed <= 10 or self.stats.silent_closed % 100 == 0:
+                log_event("closed", peer=conn.peer, why="no hello", count=self.stats.silent_closed)
             asyncio.ensure_future(conn.ws.close(
                 1008, f"no hello within {self.config.hello_timeout_s:g} s"))
 
@@ -355,11 +369,14 @@ class VitaServer:
         if conn.bad <= 10 or code not in conn.codes or conn.bad % 100 == 0:
             conn.codes.add(code)
             conn.send(m.ErrorMsg(code=code, message=message))
+            log_event("bad_frame", peer=conn.peer, code=code, count=conn.bad, message=message[:200])
         if code == "too_costly":  # a frame built to cost: no second one from this peer
+            log_event("closed", peer=conn.peer, why="frame too costly to decode")
             await conn.close()
             await conn.ws.close(1009, "frame too costly to decode")
             return True
         if conn.bad > self.config.max_bad_frames:
+            log_event("closed", peer=conn.peer, why=f"too many bad frames ({code})", count=conn.bad)
             await conn.close()
             await conn.ws.close(1008, f"too many bad frames ({code})")
             return True
