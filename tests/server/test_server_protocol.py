@@ -283,10 +283,11 @@ def _costly_frames() -> dict[str, bytes]:
     n = 4 * 2**20 - 16
     return {"flat": b"\xdd" + n.to_bytes(4, "big") + b"\x90" * n,  # one list of 4M lists
             "nested": b"\xdc\x04\x00" + (b"\xdc\x04\x00" + b"\x90" * 1024) * 1024,
-            "maps": b"\xdc\x04\x00" + (b"\xdc\x04\x00" + b"\x80" * 1024) * 1024}
+            "maps": b"\xdc\x04\x00" + (b"\xdc\x04\x00" + b"\x80" * 1024) * 1024,
+            "ints": b"\xdc\x04\x00" + (b"\xdc\x04\x00" + b"\x01" * 1024) * 1024}
 
 
-@pytest.mark.parametrize("name", ["flat", "nested", "maps"])
+@pytest.mark.parametrize("name", ["flat", "nested", "maps", "ints"])
 def test_a_frame_built_to_cost_is_refused_while_it_decodes_and_closes_its_connection(server, name):
     frame = _costly_frames()[name]
     ws, _ = _open(server.url)

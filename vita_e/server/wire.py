@@ -22,13 +22,15 @@ _DTYPES = frozenset(
 )
 MAX_ARRAY_DIMS = 8
 # What one frame may hold. Every message of the protocol is a small map: the largest lists are
-# a report's items (64) and an array's shape (8); images and arrays travel as bin. Without
+# a report's items (64) and an array's shape (8); images and arrays travel as bin (bytes: one
+# item however large). Without
 # these, 4 MiB of msgpack can be four million empty lists - a second and more of decoding in
 # the event loop, and hundreds of MB - so a frame past them is refused while it decodes.
 MAX_LIST_LEN = 1024  # items in one list
 MAX_MAP_LEN = 64  # keys in one map
 MAX_STR_LEN = 1 << 20  # bytes of one string
 MAX_CONTAINERS = 4096  # lists and maps in one frame, however they nest
+MAX_ITEMS = 1 << 16  # list items and map keys in one frame, all lists and maps together
 
 
 class ProtocolError(ValueError):
@@ -88,22 +90,27 @@ class _Budget:
     """Counts the frame's lists and maps as they are decoded; past the budget the decoding
     stops (code ``too_costly``: the server closes such a connection)."""
 
-    __slots__ = ("left",)
+    __slots__ = ("containers", "items")
 
     def __init__(self) -> None:
-        self.left = MAX_CONTAINERS
+        self.containers = MAX_CONTAINERS
+        self.items = MAX_ITEMS
 
-    def _spend(self) -> None:
-        self.left -= 1
-        if self.left < 0:
+    def _spend(self, items: int) -> None:
+        self.containers -= 1
+        self.items -= items
+        if self.containers < 0:
             raise ProtocolError("too_costly", f"a frame holds at most {MAX_CONTAINERS} lists and maps")
+        if self.items < 0:  # four million small numbers in lists decode for tens of ms
+            raise ProtocolError("too_costly", f"a frame holds at most {MAX_ITEMS} list items "
+                                              "and map keys")
 
     def list_hook(self, items: list) -> list:
-        self._spend()
+        self._spend(len(items))
         return items
 
     def object_hook(self, obj: dict) -> Any:
-        self._spend()
+        self._spend(len(obj))
         return _array_hook(obj)
 
 
