@@ -456,3 +456,16 @@ def test_bad_frames_are_logged_as_json_lines_and_a_flood_is_not(server, caplog):
     assert {e["code"] for e in bad} == {"unknown_kind", "malformed"}
     assert all(e["peer"] == "127.0.0.1" for e in bad)
     assert len(bad) == 11  # the first ten, then one for the new code: 41 frames, 11 lines
+
+
+def test_a_host_that_churns_connections_is_slowed_down(tmp_path):
+    with ServerThread(make_server(tmp_path, connect_rate_per_s=0.5, connect_burst=3)) as st:
+        for _ in range(3):  # the burst
+            ws, meta = _open(st.url)
+            assert meta["kind"] == "metadata"
+            ws.close()
+        ws = connect(st.url, open_timeout=5, legacy=True)
+        code, reason = _closed_with(ws)
+        assert code == 1013 and "too many new connections" in reason
+        threading.Event().wait(2.2)  # one token back at 0.5/s
+        _still_serving(st.url)

@@ -65,6 +65,10 @@ class ServerConfig:
     cameras: tuple[str, ...] = ("front",)  # the controller reads "front"
     max_connections: int = 64
     max_per_peer: int = 16  # connections from one address (one host cannot take every slot)
+    # new connections from one address: a sustained rate and a burst (a handshake costs the
+    # event loop far more than a frame: a host that churns connections is slowed down here)
+    connect_rate_per_s: float = 10.0
+    connect_burst: int = 40
     # a connection must send its first valid message (a hello, or an openpi request) within
     # this; until it has, it holds its slot only until the server is full and someone else asks
     hello_timeout_s: float = 5.0
@@ -78,10 +82,21 @@ class ServerConfig:
     tls_key: Path | None = None
 
 
+_LOG_BUCKET = TokenBucket(20.0, 100)  # log lines a second, all connections together
+_log_dropped = 0
+
+
 def log_event(event: str, **fields: Any) -> None:
     """One JSON line per refusal, bad frame or closed connection (``vita_e.server`` logger):
-    what an operator greps for and a log pipeline parses. Callers rate-limit what a flood
-    could repeat."""
+    what an operator greps for and a log pipeline parses. Callers rate-limit what one
+    connection could repeat; past 20 lines a second in all, lines are dropped and counted
+    (``dropped`` in the next line that is written)."""
+    global _log_dropped
+    if not _LOG_BUCKET.take():
+        _log_dropped += 1
+        return
+    if _log_dropped:
+        fields["dropped"], _log_dropped = _log_dropped, 0
     log.warning("%s", json.dumps({"event": event, **fields}, default=str))
 
 
@@ -189,6 +204,7 @@ class VitaServer:
         self._sessions = 0
         self._open = 0
         self._per_peer: dict[str, int] = {}
+        self._connect_buckets: dict[str, TokenBucket] = {}
         self._silent: dict[_Conn, None] = {}  # connections without a valid message yet, oldest first
         self.stats = ServerStats()
         self.port: int | None = None
@@ -253,6 +269,19 @@ class VitaServer:
         loop = asyncio.get_running_loop()
         self.stats.connections += 1
         peer = _peer_host(ws)
+        bucket = self._connect_buckets.get(peer)
+        if bucket is None:
+            if len(self._connect_buckets) > 4096:  # forget the quiet ones: bounded memory
+                self._connect_buckets.clear()
+            bucket = self._connect_buckets[peer] = TokenBucket(self.config.connect_rate_per_s,
+                                                               self.config.connect_burst)
+        if not bucket.take():
+            self.stats.refused_peers += 1
+            if self.stats.refused_peers <= 10 or self.stats.refused_peers % 100 == 0:
+                log_event("refused", peer=peer, why="new connections too fast",
+                          count=self.stats.refused_peers)
+            await ws.close(1013, "too many new connections; slow down")
+            return
         if self._per_peer.get(peer, 0) >= self.config.max_per_peer:
             self.stats.refused_peers += 1
             if self.stats.refused_peers <= 10 or self.stats.refused_peers % 100 == 0:
