@@ -469,3 +469,19 @@ def test_a_host_that_churns_connections_is_slowed_down(tmp_path):
         assert code == 1013 and "too many new connections" in reason
         threading.Event().wait(2.2)  # one token back at 0.5/s
         _still_serving(st.url)
+
+
+def test_with_a_robot_key_only_its_holder_attaches_as_the_robot(tmp_path, robot):
+    from vita_e.server.client import ClientConfig, RobotClient
+
+    with ServerThread(make_server(tmp_path, api_key="shared", robot_key="robot-only")) as st:
+        ws, _ = _open(st.url, additional_headers={"Authorization": "Api-Key shared"})
+        ws.send(encode({"kind": "hello", "role": "robot"}))  # the shared key is not enough
+        assert _error(ws)["code"] == "robot_key"
+        assert _closed_with(ws)[0] == 1008
+        assert st.server._session_conn is None  # it never held the robot slot
+        _still_serving(st.url, additional_headers={"Authorization": "Api-Key shared"})
+        c = RobotClient(robot, ClientConfig(url=st.url, api_key="robot-only"))
+        c.connect()
+        record = c.run(seconds=0.3)
+        assert c.ready_tick is not None and not record.errors

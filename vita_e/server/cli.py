@@ -32,19 +32,31 @@ def _loopback(host: str) -> bool:
         return False
 
 
+def _first_line(path: str, flag: str) -> str:
+    try:
+        lines = Path(path).read_text(encoding="utf-8").strip().splitlines()
+    except OSError as exc:
+        raise InputError(f"{flag} {path}: cannot read ({exc.strerror or exc})") from None
+    if not lines or not lines[0].strip():
+        raise InputError(f"{flag} {path}: the file is empty")
+    return lines[0].strip()
+
+
 def _api_key(args: argparse.Namespace) -> str | None:
     """The key from --api-key-file (its first line), --api-key, or VITA_E_API_KEY. A key on
     the command line is visible to every user in ``ps``: the file or the variable keep it out."""
     path = getattr(args, "api_key_file", None)
     if path:
-        try:
-            key = Path(path).read_text(encoding="utf-8").strip().splitlines()
-        except OSError as exc:
-            raise InputError(f"--api-key-file {path}: cannot read ({exc.strerror or exc})") from None
-        if not key or not key[0].strip():
-            raise InputError(f"--api-key-file {path}: the file is empty")
-        return key[0].strip()
+        return _first_line(path, "--api-key-file")
     return args.api_key or os.environ.get("VITA_E_API_KEY") or None
+
+
+def _robot_key(args: argparse.Namespace) -> str | None:
+    """The robot slot's key: --robot-key-file (its first line) or VITA_E_ROBOT_KEY."""
+    path = getattr(args, "robot_key_file", None)
+    if path:
+        return _first_line(path, "--robot-key-file")
+    return os.environ.get("VITA_E_ROBOT_KEY") or None
 
 
 def cmd_serve(args: argparse.Namespace) -> int:
@@ -71,7 +83,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     spec = load_spec(args.spec) if args.spec else load_spec()
     emb = PANDA
     config = ServerConfig(
-        host=args.host, port=_port(args.port), api_key=api_key,
+        host=args.host, port=_port(args.port), api_key=api_key, robot_key=_robot_key(args),
         max_message_bytes=positive(args.max_message_bytes, "--max-message-bytes", 2**30),
         rate_limit_per_s=float(positive(args.rate_limit, "--rate-limit", 100000)),
         rate_burst=2 * int(args.rate_limit),
@@ -205,6 +217,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "--api-key-file or VITA_E_API_KEY)")
     p.add_argument("--api-key-file", default=None, metavar="FILE",
                    help="read the API key from the first line of FILE")
+    p.add_argument("--robot-key-file", default=None, metavar="FILE",
+                   help="only a client presenting this key (first line of FILE, or "
+                        "VITA_E_ROBOT_KEY) may attach as the robot; it is accepted as the API "
+                        "key too")
     p.add_argument("--tls-cert", default=None, metavar="PEM",
                    help="serve wss:// with this certificate chain (with --tls-key)")
     p.add_argument("--tls-key", default=None, metavar="PEM", help="the certificate's private key")

@@ -53,6 +53,9 @@ class ServerConfig:
     host: str = "127.0.0.1"
     port: int = 8000
     api_key: str | None = None
+    # the robot slot's own key: only a connection that presented it may attach as the robot
+    # (others may still observe and use the openpi endpoint, with the api_key if one is set)
+    robot_key: str | None = None
     max_message_bytes: int = 4 * 2**20
     rate_limit_per_s: float = 200.0  # frames per second per connection, sustained
     rate_burst: int = 400
@@ -114,6 +117,10 @@ def tls_context(cert: Path | None, key: Path | None) -> ssl.SSLContext | None:
         raise ValueError(f"--tls-cert {cert} / --tls-key {key}: cannot load them "
                          f"({getattr(exc, 'strerror', None) or exc})") from None
     return ctx
+
+
+def _key_matches(header: str, key: str | None) -> bool:
+    return bool(key) and hmac.compare_digest(header.encode(), f"Api-Key {key}".encode())
 
 
 def _peer_host(ws: ServerConnection) -> str:
@@ -252,14 +259,14 @@ class VitaServer:
                       "max_connections": self.config.max_connections,
                       "robot_attached": self._session_conn is not None}
             return connection.respond(http.HTTPStatus.OK, json.dumps(health) + "\n")
+        values = request.headers.get_all("Authorization")
+        if len(values) > 1:
+            return connection.respond(http.HTTPStatus.BAD_REQUEST,
+                                      "one Authorization header, not several\n")
         key = self.config.api_key
         if key:
-            values = request.headers.get_all("Authorization")
-            if len(values) > 1:
-                return connection.respond(http.HTTPStatus.BAD_REQUEST,
-                                          "one Authorization header, not several\n")
             given = values[0] if values else ""
-            if not hmac.compare_digest(given.encode(), f"Api-Key {key}".encode()):
+            if not (_key_matches(given, key) or _key_matches(given, self.config.robot_key)):
                 return connection.respond(http.HTTPStatus.UNAUTHORIZED,
                                           "missing or wrong API key\n")
         return None
@@ -331,6 +338,14 @@ class VitaServer:
                         role = "observer"
                         conn.limit = 256
                         self._observers.add(conn)
+                    elif self.config.robot_key and not _key_matches(
+                            ws.request.headers.get("Authorization", "") if ws.request else "",
+                            self.config.robot_key):
+                        self.stats.refused_robots += 1
+                        log_event("refused", peer=conn.peer, why="robot hello without the robot key")
+                        await conn.refuse("robot_key", "only a connection with the robot key "
+                                          "may attach as the robot", 1008, "robot key required")
+                        return
                     elif self._session_conn is not None:  # a live robot connection
                         self.stats.refused_robots += 1
                         log_event("refused", peer=conn.peer, why="a robot is already attached")
