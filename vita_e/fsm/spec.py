@@ -163,9 +163,6 @@ class Spec(_Strict):
     def model_states(self) -> list[str]:
         return [s.name for s in self.model_machine.states]
 
-    def mode_of(self, state: str) -> str | None:
-        return next(s.mode for s in self.model_machine.states if s.name == state)
-
     @property
     def model_triggers(self) -> list[str]:
         return list(dict.fromkeys(t.trigger for t in self.model_machine.transitions))
@@ -173,9 +170,6 @@ class Spec(_Strict):
     @property
     def role_triggers(self) -> list[str]:
         return list(dict.fromkeys(t.trigger for t in self.role_machine.transitions))
-
-    def priority_of(self, pattern: str) -> int:
-        return self.priorities.index(pattern)
 
 
 # ---------------------------------------------------------------------------

@@ -55,12 +55,6 @@ def pose_targets(xyz: np.ndarray, yaw: np.ndarray) -> np.ndarray:
     return np.stack([x, y, z, np.sin(4 * yaw), np.cos(4 * yaw)], axis=-1).astype(np.float32)
 
 
-def pose_to_world(pose: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`pose_targets` for the position part (m)."""
-    return np.stack([pose[..., 0] * 0.2 + 0.5, pose[..., 1] * 0.35,
-                     pose[..., 2] * 0.2 + 0.75], axis=-1)
-
-
 def _grid(n: int) -> torch.Tensor:
     ys, xs = torch.meshgrid(torch.linspace(-1, 1, n), torch.linspace(-1, 1, n), indexing="ij")
     return torch.stack([xs.flatten(), ys.flatten()], dim=-1)  # (n*n, 2)

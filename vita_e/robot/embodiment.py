@@ -68,12 +68,6 @@ class EmbodimentSpec:
             "home": np.asarray(self.home, dtype=np.float64),
         }
 
-    def action_low(self) -> np.ndarray:
-        return np.asarray((*self.position_lower, 0.0), dtype=np.float64)
-
-    def action_high(self) -> np.ndarray:
-        return np.asarray((*self.position_upper, 1.0), dtype=np.float64)
-
 
 class EmbodimentFile(BaseModel):
     """Schema of an embodiment file (JSON or YAML); validated, then frozen."""

@@ -80,9 +80,6 @@ class SpeechChannel:
             seg.cut_at = now
         return seg
 
-    def cut_all(self, now: float) -> list[SpeechSegment]:
-        return [s for s in (self.cut(k, now) for k in list(self._live)) if s is not None]
-
     def poll(self, now: float) -> list[SpeechSegment]:
         """Streams whose last word is out by ``now`` (each reported once)."""
         done = [s for s in self._live.values() if s.planned_end <= now + 1e-9]
