@@ -29,8 +29,13 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+DESCRIPTION = ("VITA-E: a robot that sees, hears, speaks and acts at the same time, and whose "
+               "speech and motion can be interrupted at any moment. `vita-e COMMAND --help` "
+               "tells more of each command.")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="vita-e", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="vita-e", description=DESCRIPTION)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     import importlib
 
@@ -47,6 +52,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if not argv:  # a bare `vita-e`: what it can do, not an error
+        parser.print_help()
+        return 0
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
