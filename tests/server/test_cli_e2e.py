@@ -48,6 +48,9 @@ def test_serve_and_client_processes_run_a_scenario(tmp_path):
         out, _ = server.communicate(timeout=30)
     assert r.returncode == 0, r.stderr[-2000:]
     assert server.returncode == 0, out[-2000:]
+    # it said what it was doing while it loaded, and when it was ready
+    assert "vita-e serve: loading the controller" in out and "models loaded in" in out
+    assert "vita-e serve: ready" in out
     rec = json.loads((tmp_path / "client" / "client_record.json").read_text())
     assert any(h["cause"].startswith("server") for h in rec["halts"])
     assert any(s.get("cut") for s in rec["speech"]), rec["speech"]

@@ -9,6 +9,7 @@ import os
 import signal
 import sys
 import threading
+import time
 import traceback
 from pathlib import Path
 
@@ -59,6 +60,11 @@ def _robot_key(args: argparse.Namespace) -> str | None:
     return os.environ.get("VITA_E_ROBOT_KEY") or None
 
 
+def _progress(line: str) -> None:
+    """What ``vita-e serve`` is doing before it listens (loading takes tens of seconds)."""
+    print(f"vita-e serve: {line}", flush=True)
+
+
 def cmd_serve(args: argparse.Namespace) -> int:
     import asyncio
 
@@ -96,8 +102,14 @@ def cmd_serve(args: argparse.Namespace) -> int:
         tls_context(config.tls_cert, config.tls_key)
     except ValueError as exc:
         raise InputError(str(exc)) from None
+    t0 = time.perf_counter()
+    _progress("loading the controller and the action expert (two instances, and one for the "
+              "plain openpi policy)")
     models = load_models(args.controller, args.expert)
     policy_instance = load_models(args.controller, args.expert)[0]
+    _progress(f"models loaded in {time.perf_counter() - t0:.1f} s"
+              + ("; starting and warming up a process per model" if args.workers == "process"
+                 else "; warming up"))
     dim = len(emb.joint_names) + 1
     policy = PlainPolicy(policy_instance, PolicyShape(config.image_shape, dim, dim,
                                                       policy_instance.expert.chunk_size))
@@ -114,6 +126,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
         while not ready.is_set() and not task.done():
             await asyncio.sleep(0.05)
         if ready.is_set():
+            _progress(f"ready {time.perf_counter() - t0:.1f} s after start")
             http_scheme = "https" if server.scheme == "wss" else "http"
             print(f"vita-e serve: {server.scheme}://{config.host}:{server.port} (healthz: "
                   f"{http_scheme}://{config.host}:{server.port}/healthz); sessions in "
