@@ -320,7 +320,7 @@ class RobotClient:
         scenario in process counts from a runtime whose models are warm: a server still
         warming its models up (slower on a loaded machine) must not eat into them. A session
         not ready within ``READY_WITHIN_S`` is an error."""
-        from vita_e.scenario.runner import Timeline
+        from vita_e.scenario.stepper import Timeline
 
         if self.metadata is None:
             self.connect()
