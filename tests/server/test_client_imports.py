@@ -33,3 +33,9 @@ def test_the_runtime_package_still_gives_its_names_when_asked() -> None:
     loaded = _loaded_by("from vita_e.runtime import Runtime, RuntimeConfig, ModelInstance\n"
                         "assert Runtime.__module__ == 'vita_e.runtime.runtime'")
     assert "vita_e.runtime.runtime" in loaded and "transitions" in loaded
+
+
+def test_looking_a_task_or_an_object_up_needs_no_simulator() -> None:
+    loaded = _loaded_by("from vita_e.robot.tasks import get_task\nget_task('pick up the can')\n"
+                        "from vita_e.robot.catalogue import CATALOGUE")
+    assert "mujoco" not in loaded and "vita_e.robot.scene" not in loaded

@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
 from vita_e.errors import InputError
-from vita_e.robot.scene import (
+from vita_e.robot.catalogue import (
     BASKET_HEIGHT,
     BASKET_INNER_HALF,
     CAN_HALF_HEIGHT,
@@ -23,8 +23,10 @@ from vita_e.robot.scene import (
     PLATE_RADIUS,
     TABLE_Z,
     TOY_HALF,
-    SceneConfig,
 )
+
+if TYPE_CHECKING:
+    from vita_e.robot.scene import SceneConfig
 
 LIFT_HEIGHT = 0.10  # m above the resting height for "picked up"
 HOLD_TIME = 0.5  # s the lift must be held
