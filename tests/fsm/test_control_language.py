@@ -5,7 +5,7 @@ from __future__ import annotations
 from hypothesis import given
 from hypothesis import strategies as st
 
-from vita_e.policy.control_language import (
+from vita_e.fsm.control_language import (
     ControlLanguageParser,
     DecisionKnown,
     InstructionComplete,

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from vita_e.fsm.control_language import parse
 from vita_e.policy import phrasing
-from vita_e.policy.control_language import parse
 from vita_e.policy.phrasing import UtteranceGenerator, family_is_heldout
 from vita_e.policy.protocols import ActionExpert, Controller, ControllerInput
 from vita_e.policy.responses import build_vocab, detokenize, target_text, tokenize

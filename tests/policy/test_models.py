@@ -15,7 +15,7 @@ import pytest
 torch = pytest.importorskip("torch")
 
 from vita_e.errors import InputError  # noqa: E402
-from vita_e.policy.control_language import parse  # noqa: E402
+from vita_e.fsm.control_language import parse  # noqa: E402
 from vita_e.policy.protocols import ActionExpert, Controller, ControllerInput  # noqa: E402
 
 

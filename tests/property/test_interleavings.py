@@ -44,10 +44,10 @@ from hypothesis.stateful import (
 )
 
 from vita_e.fsm import events as ev
+from vita_e.fsm.control_language import ControlLanguageParser, DecisionKnown, InstructionComplete
 from vita_e.fsm.core import Core
 from vita_e.fsm.monitors import Monitor
 from vita_e.fsm.spec import load_spec
-from vita_e.policy.control_language import ControlLanguageParser, DecisionKnown, InstructionComplete
 
 SPEC = load_spec()
 DEADLINE = SPEC.timing.decision_deadline_ticks

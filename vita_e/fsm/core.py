@@ -22,15 +22,15 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 from vita_e.fsm import events as ev
-from vita_e.fsm.machines import attach_machines
-from vita_e.fsm.spec import Reaction, Spec, load_spec
-from vita_e.policy.control_language import (
+from vita_e.fsm.control_language import (
     ControlLanguageParser,
     DecisionKnown,
     InstructionComplete,
     OutputFinished,
     SpeechComplete,
 )
+from vita_e.fsm.machines import attach_machines
+from vita_e.fsm.spec import Reaction, Spec, load_spec
 
 INTERNAL_ERROR = "internal: "  # prefix of FaultRecorded reasons for failed triggers
 

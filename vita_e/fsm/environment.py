@@ -53,7 +53,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from vita_e.fsm import events as ev
-from vita_e.policy.control_language import render
+from vita_e.fsm.control_language import render
 
 # One representative output per kind of controller behaviour; two [ACT]s with different
 # instructions, so that a task started with the wrong instruction can be seen.
@@ -77,7 +77,7 @@ def representative_outputs(spec: Any, choices: tuple[str, ...] = OUTPUT_CHOICES)
     Two decisions are alike when every reaction lists both or neither; the core
     then handles them identically, so exploring one of them is enough.
     """
-    from vita_e.policy.control_language import parse
+    from vita_e.fsm.control_language import parse
 
     seen: set[frozenset[str]] = set()
     out = []

@@ -32,13 +32,13 @@ from vita_e.fsm.atoms import (
     Tracked,
     _ClosingInTime,
 )
-from vita_e.fsm.spec import Invariant, Spec
-from vita_e.policy.control_language import (
+from vita_e.fsm.control_language import (
     ControlLanguageParser,
     DecisionKnown,
     InstructionComplete,
     SpeechComplete,
 )
+from vita_e.fsm.spec import Invariant, Spec
 
 
 @dataclass(frozen=True, slots=True)

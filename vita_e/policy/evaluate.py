@@ -25,9 +25,9 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator, model_validator
 
 from vita_e.errors import InputError
+from vita_e.fsm.control_language import parse
 from vita_e.fsm.shipped_files import spec_file
 from vita_e.intervals import wilson
-from vita_e.policy.control_language import parse
 
 DEFAULT_UTTERANCES = spec_file("utterances", "test.yaml")
 SYSTEMS = ("baseline", "text_only", "finetuned")  # the columns, reference first

@@ -40,7 +40,7 @@ class Controller(Protocol):
         """Yield the output text piece by piece (a control token, a word, punctuation).
 
         Concatenating the pieces gives the whole output; the consumer feeds them to
-        :class:`vita_e.policy.control_language.ControlLanguageParser` as they come and may
+        :class:`vita_e.fsm.control_language.ControlLanguageParser` as they come and may
         stop iterating at any time (cancellation takes effect before the next piece).
         """
         ...

@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from vita_e.fsm import events as ev
-from vita_e.policy.control_language import ControlLanguageParser, DecisionKnown, parse
+from vita_e.fsm.control_language import ControlLanguageParser, DecisionKnown, parse
 from vita_e.policy.protocols import ActionExpert, Controller, ControllerInput
 from vita_e.robot.protocol import Observation
 

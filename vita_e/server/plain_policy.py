@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vita_e.policy.control_language import parse
+from vita_e.fsm.control_language import parse
 from vita_e.policy.protocols import ControllerInput
 from vita_e.robot.tasks import TASKS
 from vita_e.runtime import ModelInstance
