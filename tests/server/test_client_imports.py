@@ -4,9 +4,7 @@ interpreter, so that nothing another test imported counts)."""
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
+from tests.loaded_modules import loaded_by
 
 HEAVY = ("torch", "mujoco", "transitions")
 CORE = ("vita_e.fsm.core", "vita_e.fsm.machines", "vita_e.fsm.monitors", "vita_e.fsm.spec",
@@ -14,15 +12,8 @@ CORE = ("vita_e.fsm.core", "vita_e.fsm.machines", "vita_e.fsm.monitors", "vita_e
         "vita_e.policy", "vita_e.hearing")
 
 
-def _loaded_by(statement: str) -> set[str]:
-    code = f"import json, sys\n{statement}\nprint(json.dumps(sorted(sys.modules)))"
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
-                       check=True)
-    return set(json.loads(r.stdout))
-
-
 def test_importing_the_robot_client_loads_no_model_no_simulator_and_no_core() -> None:
-    loaded = _loaded_by("import vita_e.server.client")
+    loaded = loaded_by("import vita_e.server.client")
     assert not {m for m in loaded if m.split(".")[0] in HEAVY}
     assert not loaded & set(CORE)
     ours = {m for m in loaded if m.startswith("vita_e")}
@@ -30,12 +21,12 @@ def test_importing_the_robot_client_loads_no_model_no_simulator_and_no_core() ->
 
 
 def test_the_runtime_package_still_gives_its_names_when_asked() -> None:
-    loaded = _loaded_by("from vita_e.runtime import Runtime, RuntimeConfig, ModelInstance\n"
+    loaded = loaded_by("from vita_e.runtime import Runtime, RuntimeConfig, ModelInstance\n"
                         "assert Runtime.__module__ == 'vita_e.runtime.runtime'")
     assert "vita_e.runtime.runtime" in loaded and "transitions" in loaded
 
 
 def test_looking_a_task_or_an_object_up_needs_no_simulator() -> None:
-    loaded = _loaded_by("from vita_e.robot.tasks import get_task\nget_task('pick up the can')\n"
+    loaded = loaded_by("from vita_e.robot.tasks import get_task\nget_task('pick up the can')\n"
                         "from vita_e.robot.catalogue import CATALOGUE")
     assert "mujoco" not in loaded and "vita_e.robot.scene" not in loaded

@@ -46,6 +46,14 @@ def _error(ws) -> dict:
     raise AssertionError("no error reply")
 
 
+def _closed_with(ws) -> tuple[int, str]:
+    with pytest.raises(ConnectionClosed) as info:
+        for _ in range(1000):
+            ws.recv(timeout=10)
+    assert info.value.rcvd is not None
+    return info.value.rcvd.code, info.value.rcvd.reason
+
+
 def _still_serving(url: str, **kw) -> None:
     ws, meta = _open(url, **kw)
     try:
@@ -110,10 +118,7 @@ def test_an_oversized_message_closes_that_connection_only(tmp_path):
         other, _ = _open(st.url)
         ws, _ = _open(st.url)
         ws.send(encode({"kind": "utterance", "text": "x", "audio": np.zeros(100_000, np.int16)}))
-        with pytest.raises(ConnectionClosed) as info:
-            for _ in range(5):
-                ws.recv(timeout=5)
-        assert info.value.rcvd is not None and info.value.rcvd.code == 1009
+        assert _closed_with(ws)[0] == 1009
         other.send(encode({"kind": "bogus"}))  # the other client is unaffected
         assert _reply(other)["code"] == "unknown_kind"
         other.close()
@@ -241,10 +246,7 @@ def test_a_robot_that_never_sends_an_image_is_told_and_disconnected(tmp_path):
         ws, _ = _open(st.url)
         ws.send(encode({"kind": "hello", "role": "robot"}))
         assert _error(ws)["code"] == "no_observation"
-        with pytest.raises(ConnectionClosed) as info:
-            for _ in range(50):
-                ws.recv(timeout=5)
-        assert info.value.rcvd is not None and info.value.rcvd.code == 1011
+        assert _closed_with(ws)[0] == 1011
         _still_serving(st.url)  # and the next robot may attach
         ws2, _ = _open(st.url)
         ws2.send(encode({"kind": "hello", "role": "robot"}))
@@ -294,10 +296,7 @@ def test_a_frame_built_to_cost_is_refused_while_it_decodes_and_closes_its_connec
     ws.send(frame)
     err = _error(ws)
     assert err["code"] == "too_costly", err
-    with pytest.raises(ConnectionClosed) as info:
-        for _ in range(50):
-            ws.recv(timeout=5)
-    assert info.value.rcvd is not None and info.value.rcvd.code == 1009
+    assert _closed_with(ws)[0] == 1009
     _still_serving(server.url)
 
 
@@ -323,14 +322,6 @@ def test_the_decoder_limits_count_lists_and_maps_however_they_nest() -> None:
 def _health(st) -> dict:
     with urllib.request.urlopen(f"http://127.0.0.1:{st.server.port}/healthz", timeout=5) as r:
         return json.loads(r.read())
-
-
-def _closed_with(ws) -> tuple[int, str]:
-    with pytest.raises(ConnectionClosed) as info:
-        for _ in range(1000):
-            ws.recv(timeout=10)
-    assert info.value.rcvd is not None
-    return info.value.rcvd.code, info.value.rcvd.reason
 
 
 def test_one_host_holds_at_most_its_share_of_the_connections(tmp_path):

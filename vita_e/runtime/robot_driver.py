@@ -35,19 +35,17 @@ from vita_e.robot.protocol import ActionStatus, Robot, RobotMode
 HaltPolicy = Literal["immediate", "between_chunks"]
 
 
-def chunk_problem(actions: object, action_dim: int, max_steps: int | None = None) -> str | None:
+def chunk_problem(actions: object, action_dim: int) -> str | None:
     """What is wrong with an action chunk for a robot with ``action_dim`` actions a step, or
-    None when it can be executed: a 2-D array of finite real numbers, (steps, action_dim), with
-    1 to ``max_steps`` steps. A model, a worker or a server that hands over anything else is
-    faulty, and nothing of it may reach the robot."""
+    None when it can be executed: a 2-D array of finite real numbers, (steps >= 1, action_dim).
+    A model, a worker or a server that hands over anything else is faulty, and nothing of it
+    may reach the robot. (Any number of steps: an expert of another chunk size is no fault.)"""
     if not isinstance(actions, np.ndarray):
         return f"not an array ({type(actions).__name__})"
     if actions.dtype.kind not in "fiu":
         return f"dtype {actions.dtype} is not a real number"
-    if actions.ndim != 2 or actions.shape[1] != action_dim or actions.shape[0] < 1 \
-            or (max_steps is not None and actions.shape[0] > max_steps):
-        steps = "1" if max_steps == 1 else f"1..{max_steps}" if max_steps is not None else "n >= 1"
-        return f"shape {tuple(actions.shape)}, expected ({steps}, {action_dim})"
+    if actions.ndim != 2 or actions.shape[1] != action_dim or actions.shape[0] < 1:
+        return f"shape {tuple(actions.shape)}, expected (n >= 1, {action_dim})"
     if not np.isfinite(actions).all():
         return "not finite (NaN or infinity)"
     return None

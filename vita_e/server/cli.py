@@ -12,8 +12,12 @@ import threading
 import time
 import traceback
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from vita_e.errors import InputError, positive
+
+if TYPE_CHECKING:
+    from vita_e.server.client import RobotClient
 
 
 def _port(v: int) -> int:
@@ -33,7 +37,12 @@ def _loopback(host: str) -> bool:
         return False
 
 
-def _first_line(path: str, flag: str) -> str:
+def _key(path: str | None, flag: str, *fallbacks: str | None) -> str | None:
+    """A key: the first line of the file at ``path`` (given as ``flag``), else the first of
+    ``fallbacks`` that is set. A key on the command line is visible to every user in ``ps``:
+    a file or an environment variable keeps it out."""
+    if not path:
+        return next((k for k in fallbacks if k), None)
     try:
         lines = Path(path).read_text(encoding="utf-8").strip().splitlines()
     except OSError as exc:
@@ -44,20 +53,15 @@ def _first_line(path: str, flag: str) -> str:
 
 
 def _api_key(args: argparse.Namespace) -> str | None:
-    """The key from --api-key-file (its first line), --api-key, or VITA_E_API_KEY. A key on
-    the command line is visible to every user in ``ps``: the file or the variable keep it out."""
-    path = getattr(args, "api_key_file", None)
-    if path:
-        return _first_line(path, "--api-key-file")
-    return args.api_key or os.environ.get("VITA_E_API_KEY") or None
+    """--api-key-file, else --api-key, else VITA_E_API_KEY."""
+    return _key(getattr(args, "api_key_file", None), "--api-key-file", args.api_key,
+                os.environ.get("VITA_E_API_KEY"))
 
 
 def _robot_key(args: argparse.Namespace) -> str | None:
-    """The robot slot's key: --robot-key-file (its first line) or VITA_E_ROBOT_KEY."""
-    path = getattr(args, "robot_key_file", None)
-    if path:
-        return _first_line(path, "--robot-key-file")
-    return os.environ.get("VITA_E_ROBOT_KEY") or None
+    """The robot slot's key: --robot-key-file, else VITA_E_ROBOT_KEY."""
+    return _key(getattr(args, "robot_key_file", None), "--robot-key-file",
+                os.environ.get("VITA_E_ROBOT_KEY"))
 
 
 def _progress(line: str) -> None:
@@ -142,6 +146,14 @@ def cmd_serve(args: argparse.Namespace) -> int:
     return 0
 
 
+def _stopped_with(client: RobotClient, out_dir: Path, crash: dict[str, str]) -> Path:
+    """The client ended before its run did: the robot is stopped, and the record, with what
+    ended it, is written all the same."""
+    client.close()
+    client.record.crash = crash
+    return client.record.write(out_dir / "client_record.json")
+
+
 def cmd_client(args: argparse.Namespace) -> int:
     from vita_e.robot.scene import make_scene
     from vita_e.robot.sim import MujocoRobot
@@ -172,19 +184,15 @@ def cmd_client(args: argparse.Namespace) -> int:
         record = client.run(seconds=args.seconds, timeline=timeline,
                             stop_when=lambda c: quit_.is_set())
     except ClientError as exc:
-        client.close()  # the robot stopped; the record says why
-        client.record.crash = {"error": f"ClientError: {exc}"}
-        out = client.record.write(Path(args.out) / "client_record.json")
+        out = _stopped_with(client, Path(args.out), {"error": f"ClientError: {exc}"})
         print(f"vita-e client: error: {exc} (record: {out})", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         client.close()
         record = client.record
     except Exception as exc:  # a bug: the robot is stopped and the record kept all the same
-        client.close()
-        client.record.crash = {"error": f"{type(exc).__name__}: {exc}",
-                               "traceback": traceback.format_exc()}
-        out = client.record.write(Path(args.out) / "client_record.json")
+        out = _stopped_with(client, Path(args.out), {"error": f"{type(exc).__name__}: {exc}",
+                                                     "traceback": traceback.format_exc()})
         print(f"vita-e client: failed: {type(exc).__name__}: {exc}; robot stopped; record: {out}",
               file=sys.stderr)
         return 1

@@ -119,6 +119,12 @@ def tls_context(cert: Path | None, key: Path | None) -> ssl.SSLContext | None:
     return ctx
 
 
+def _sparse(count: int) -> bool:
+    """Whether the ``count``-th of something a flood repeats is told (replied, logged): the
+    first ten, then every hundredth."""
+    return count <= 10 or count % 100 == 0
+
+
 def _key_matches(header: str, key: str | None) -> bool:
     return bool(key) and hmac.compare_digest(header.encode(), f"Api-Key {key}".encode())
 
@@ -184,7 +190,7 @@ class ServerStats:
     refused_robots: int = 0
     bad_frames: int = 0
     rate_limited: int = 0
-    refused_peers: int = 0  # over the per-peer limit
+    refused_peers: int = 0  # over the per-peer limit, or opening connections too fast
     silent_closed: int = 0  # said nothing valid: timed out, or made room when the server was full
 
 
@@ -283,18 +289,12 @@ class VitaServer:
             bucket = self._connect_buckets[peer] = TokenBucket(self.config.connect_rate_per_s,
                                                                self.config.connect_burst)
         if not bucket.take():
-            self.stats.refused_peers += 1
-            if self.stats.refused_peers <= 10 or self.stats.refused_peers % 100 == 0:
-                log_event("refused", peer=peer, why="new connections too fast",
-                          count=self.stats.refused_peers)
-            await ws.close(1013, "too many new connections; slow down")
+            await self._refuse_peer(ws, peer, "new connections too fast",
+                                    "too many new connections; slow down")
             return
         if self._per_peer.get(peer, 0) >= self.config.max_per_peer:
-            self.stats.refused_peers += 1
-            if self.stats.refused_peers <= 10 or self.stats.refused_peers % 100 == 0:
-                log_event("refused", peer=peer, why="per-peer limit", count=self.stats.refused_peers)
-            await ws.close(1013, f"too many connections from {peer} "
-                                 f"({self.config.max_per_peer})")
+            await self._refuse_peer(ws, peer, "per-peer limit", f"too many connections from "
+                                    f"{peer} ({self.config.max_per_peer})")
             return
         if self._open >= self.config.max_connections and not await self._evict_a_silent_one():
             log_event("refused", peer=peer, why="server full")
@@ -386,11 +386,18 @@ class VitaServer:
                 self._session_conn = None
             await conn.close()
 
+    async def _refuse_peer(self, ws: ServerConnection, peer: str, why: str, reason: str) -> None:
+        """A connection refused for what its address does (too many, too fast): close 1013."""
+        self.stats.refused_peers += 1
+        if _sparse(self.stats.refused_peers):
+            log_event("refused", peer=peer, why=why, count=self.stats.refused_peers)
+        await ws.close(1013, reason)
+
     def _no_hello(self, conn: _Conn) -> None:
         """The hello timeout: a connection that never said anything valid is closed."""
         if conn in self._silent:
             self.stats.silent_closed += 1
-            if self.stats.silent_closed <= 10 or self.stats.silent_closed % 100 == 0:
+            if _sparse(self.stats.silent_closed):
                 log_event("closed", peer=conn.peer, why="no hello", count=self.stats.silent_closed)
             asyncio.ensure_future(conn.ws.close(
                 1008, f"no hello within {self.config.hello_timeout_s:g} s"))
@@ -410,7 +417,7 @@ class VitaServer:
         """Reply with an error; True when the connection has had enough and is closed."""
         conn.bad += 1
         # a flood does not get a flood of replies: the first few, and each new kind of error
-        if conn.bad <= 10 or code not in conn.codes or conn.bad % 100 == 0:
+        if _sparse(conn.bad) or code not in conn.codes:
             conn.codes.add(code)
             conn.send(m.ErrorMsg(code=code, message=message))
             log_event("bad_frame", peer=conn.peer, code=code, count=conn.bad, message=message[:200])
@@ -538,7 +545,8 @@ class VitaServer:
     async def serve(self, ready: threading.Event | None = None) -> None:
         self._loop = asyncio.get_running_loop()
         self._stop = asyncio.Event()
-        async with serve(self._handler, self.config.host, self.config.port, ssl=tls_context(self.config.tls_cert, self.config.tls_key),
+        tls = tls_context(self.config.tls_cert, self.config.tls_key)
+        async with serve(self._handler, self.config.host, self.config.port, ssl=tls,
                          process_request=self._process_request, compression=None,
                          max_size=self.config.max_message_bytes, max_queue=64,
                          ping_interval=self.config.ping_s, ping_timeout=2 * self.config.ping_s,

@@ -22,10 +22,10 @@ _DTYPES = frozenset(
 )
 MAX_ARRAY_DIMS = 8
 # What one frame may hold. Every message of the protocol is a small map: the largest lists are
-# a report's items (64) and an array's shape (8); images and arrays travel as bin (bytes: one
-# item however large). Without
-# these, 4 MiB of msgpack can be four million empty lists - a second and more of decoding in
-# the event loop, and hundreds of MB - so a frame past them is refused while it decodes.
+# a report's items (64) and an array's shape (8); images and arrays travel as bin (one item,
+# however large). Without these limits 4 MiB of msgpack can be four million empty lists - a
+# second and more of decoding in the event loop, and hundreds of MB - so a frame past them is
+# refused while it decodes.
 MAX_LIST_LEN = 1024  # items in one list
 MAX_MAP_LEN = 64  # keys in one map
 MAX_STR_LEN = 1 << 20  # bytes of one string
