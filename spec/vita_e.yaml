@@ -12,12 +12,20 @@ name: vita-e
 timing:
   control_hz: 20            # one tick = one control period (50 ms)
   chunk_size: 16            # actions per chunk from the action expert
-  # A user turn must produce its control decision within this many ticks of the
-  # utterance (it is routed at the first tick); past it the core declares the model hung.
+  # A user turn should produce its control decision within decision_slow_ticks of the
+  # utterance (it is routed at the first tick); past that the core records a warning
+  # (slow) and waits on. Past decision_deadline_ticks it declares the model hung (a fault).
+  # A slow computer is not a hung model: the deadline is a deployment's to set, within the
+  # range under `deployment` (docs/runtime.md, "Deadlines that fit the machine"). The
+  # values here are the tightest: the simulated clock runs with them; the real clock
+  # takes the range's widest unless told otherwise.
+  decision_slow_ticks: 4
   decision_deadline_ticks: 4
-  # The acting model must deliver each requested chunk within this many ticks.
-  # A new chunk replaces what is left of the previous one (receding horizon), so
-  # with 16-step chunks the robot never starves while this stays under 16.
+  # The acting model should deliver each requested chunk within chunk_slow_ticks, and must
+  # within chunk_deadline_ticks. A new chunk replaces what is left of the previous one
+  # (receding horizon), so with 16-step chunks the robot never starves while the deadline
+  # stays under 16.
+  chunk_slow_ticks: 4
   chunk_deadline_ticks: 4
   speech_words_per_second: 2.5
   # Stop categories (IEC 60204-1) the core commands for each cause.
@@ -30,6 +38,14 @@ timing:
   # at rest within this many ticks, and holds with its power off (0, 1: brakes) or on (2:
   # servo). Measured at full speed (docs/robot.md, stopping table): 0.016 s, 0.306 s, 0.306 s.
   stop_ticks: {cat0: 1, cat1: 7, cat2: 7}
+
+# What a deployment may set (`--decision-deadline-ticks`, `--chunk-deadline-ticks` on
+# `vita-e run`, `serve`, `scenario run`, `demo`): each deadline anywhere in its range.
+# `vita-e verify --deployments` proves every invariant for every combination; bounds that
+# follow a deadline are written in its terms (input_decided, never_without_a_plan).
+deployment:
+  decision_deadline_ticks: {min: 4, max: 8}
+  chunk_deadline_ticks: {min: 4, max: 6}
 
 control_language:
   # Control tokens; the first one in an output decides. See docs/control-language.md
@@ -323,11 +339,11 @@ invariants:
     kind: always
     holds: not (reply_recorded and action_disturbed)
   - id: input_decided
-    statement: Every user utterance gets a recorded decision (acted, answered, halted, ignored, refused, superseded, failed) within 4 ticks.
+    statement: Every user utterance gets a recorded decision (acted, answered, halted, ignored, refused, superseded, failed) within the decision deadline.
     kind: bounded_response
     trigger: utterance_heard
     response: utterance_decided
-    within_ticks: 4
+    within_ticks: decision_deadline_ticks
   - id: voice_cut_on_interruption
     statement: When the Standby's real decision interrupts, the playing speech is cut within 1 tick.
     kind: bounded_response
@@ -341,11 +357,11 @@ invariants:
     response: decision_recorded
     within_ticks: 1
   - id: never_without_a_plan
-    statement: A requested chunk arrives, or the action loop or the robot is stopped, within 3 ticks after the tick of the request - the robot is never left moving without a plan.
+    statement: A requested chunk arrives, or the action loop or the robot is stopped, within the chunk deadline after the tick of the request - the robot is never left moving without a plan.
     kind: bounded_response
     trigger: chunk_requested
     response: chunk_answered_or_stopped
-    within_ticks: 3
+    within_ticks: chunk_deadline_ticks - 1
   - id: end_stops_cleanly
     statement: When the running task's [END] comes, the robot is commanded to stop within 1 tick (unless a switch ends the loop first and retracts).
     kind: bounded_response
@@ -388,6 +404,10 @@ invariants:
     statement: A deadline fault only hits a model that owed something (an undecided turn, a requested chunk).
     kind: always
     holds: not spurious_deadline
+  - id: slow_before_hung
+    statement: A model is reported slow only once the slow bound has passed for what it owes (decision_slow_ticks since its turn started, chunk_slow_ticks since its latest chunk request), and is declared hung only after it was reported slow - a slow model is not a hung one.
+    kind: always
+    holds: not (early_slow_warning or unwarned_deadline)
   - id: well_formed
     statement: Every effect the reactions fire is a transition the machines allow in that state (no internal error).
     kind: always

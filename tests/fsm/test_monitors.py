@@ -398,7 +398,7 @@ def _() -> tuple[Trace, Trace]:
     return t, without(t, last_step_with(t, ev.Speak), ev.Speak)
 
 
-@case("no_spurious_fault")
+@case("no_spurious_fault", also=("slow_before_hung",))  # owed nothing: so never warned either
 def _() -> tuple[Trace, Trace]:
     t = answered().trace
     return t, with_tick(t, ev.FaultRecorded("II", "decision deadline"))  # II owed no decision
@@ -515,7 +515,7 @@ def _a_tick_early(trace: Trace, reason: str) -> Trace:
     return copy.deepcopy(trace[:j] + trace[j + 1:i + 1])
 
 
-@case("deadline_not_early")
+@case("deadline_not_early", also=("slow_before_hung",))  # a tick early is also before its warning
 def _() -> list[tuple[Trace, Trace]]:
     asked = Recorded()
     asked.ask("what do you see?")
@@ -531,6 +531,28 @@ def _() -> list[tuple[Trace, Trace]]:
             (acting.trace, _a_tick_early(acting.trace, "chunk deadline")),
             (young.trace, with_tick(young.trace, ev.FaultRecorded("II", "decision deadline"))),
             (young.trace, with_tick(young.trace, ev.FaultRecorded("I", "chunk deadline")))]
+
+@case("slow_before_hung")
+def _() -> list[tuple[Trace, Trace]]:
+    # the shipped spec's deadlines equal its slow bounds: the warning comes in the tick of the fault
+    asked = Recorded()
+    asked.ask("what do you see?")
+    asked.tick(3)  # never answered: slow, then hung
+    acting = Recorded()
+    acting.start_task()
+    acting.tick(3)  # the chunk never comes
+    young = Recorded()
+    young.start_task()
+    turn = young.ask("what do you see?")  # model II has thought for 1 tick
+    i_asked = last_step_with(asked.trace, ev.FaultRecorded)
+    i_acting = last_step_with(acting.trace, ev.FaultRecorded)
+    loop = young.last(ev.StartActionLoop)
+    return [(asked.trace, without(asked.trace, i_asked, ev.Slow)),  # hung without a warning
+            (acting.trace, without(acting.trace, i_acting, ev.Slow)),
+            (young.trace, with_tick(young.trace, ev.Slow("II", "decision", turn.turn, 2))),  # too early
+            (young.trace, with_tick(young.trace, ev.Slow("I", "decision", turn.turn, 4))),  # not I's turn
+            (answered().trace, with_tick(answered().trace, ev.Slow("I", "chunk", loop.epoch, 4)))]  # owes none
+
 
 def _atoms(inv: Any) -> set[str]:
     if inv.kind == "always":

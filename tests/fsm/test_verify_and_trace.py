@@ -88,9 +88,15 @@ def test_remove_the_epoch_check_is_caught():
     assert result.invariants["no_stale_output"] == "violated" or result.invariants["one_driver"] == "violated"
 
 
-def test_widening_the_decision_deadline_breaks_the_input_bound():
-    result = check(spec_from_data(_mutated(lambda d: d["timing"].__setitem__("decision_deadline_ticks", 5))),
-                   stop_at_first=True)
+def test_widening_the_decision_deadline_past_a_pinned_bound_breaks_the_input_bound():
+    # the bound written as a number (4) where it should follow the deadline: a hand edit that
+    # widens only the deadline leaves an utterance undecided past its bound
+    def widen(d: dict) -> None:
+        d["timing"]["decision_deadline_ticks"] = 5
+        inv = next(i for i in d["invariants"] if i["id"] == "input_decided")
+        inv["within_ticks"] = 4
+
+    result = check(spec_from_data(_mutated(widen)), stop_at_first=True)
     assert result.invariants["input_decided"] == "violated"
 
 
@@ -138,6 +144,32 @@ def test_every_deep_world_also_holds():
     assert all(w["states"] > base for w in result.worlds.values()), result.worlds  # each adds to the base
 
 
+def test_every_deadline_a_deployment_may_set_holds(capsys):
+    """`vita-e verify --deployments`: the base world explored whole for each combination of
+    the deadlines in the spec's deployment range (a loaded machine's, up to the widest).
+    Takes minutes. The state count grows with each deadline: the wider ones are not the
+    same proof run again."""
+    assert main(["verify", "--deployments", "--json", "--max-states", "1500000"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    rows = report["deployments"]
+    assert report["ok"]
+    assert [(r["decision_deadline_ticks"], r["chunk_deadline_ticks"]) for r in rows] \
+        == SPEC.deployment.combinations()
+    assert all(r["complete"] and not r["violated"] for r in rows), rows
+    states = {(r["decision_deadline_ticks"], r["chunk_deadline_ticks"]): r["states"] for r in rows}
+    low, high = SPEC.deployment.combinations()[0], SPEC.deployment.combinations()[-1]
+    assert states[high] > 2 * states[low]
+
+
+def test_the_cli_refuses_a_deadline_outside_the_verified_range(capsys):
+    span = SPEC.deployment.decision_deadline_ticks
+    code = main(["scenario", "run", "concurrency", "--decision-deadline-ticks", str(span.max + 1)])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert f"--decision-deadline-ticks {span.max + 1}" in err and f"{span.min}..{span.max}" in err
+    assert len(err.strip().splitlines()) == 1
+
+
 def test_diagram_is_drawn_from_the_spec(tmp_path, capsys):
     assert main(["diagram", "--out", str(tmp_path)]) == 0
     mermaid = (tmp_path / "vita_e.mmd").read_text()
@@ -173,6 +205,40 @@ def test_trace_check_accepts_a_real_run(tmp_path, capsys):
     assert main(["trace", "check", str(path), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["ok"] and report["first_violation"] is None
+
+
+def test_trace_check_judges_by_the_deadlines_the_trace_was_deployed_with(tmp_path, capsys):
+    """A turn decided 6 ticks after its utterance: warned about as slow at 4, within a
+    deployment's 8-tick deadline. The header says 8; without the header the spec's own
+    4-tick bound judges it, and it is late."""
+    wide = SPEC.with_deadlines(8, 6)
+    run = ScriptedRun(wide)
+    turn = run.ask("what do you see?")
+    run.tick(5)
+    run.reply(turn, "[RES] I see a can.")
+    run.tick()
+    assert any(isinstance(c, ev.Slow) for _, cmds in run.log for c in cmds)
+    path = tmp_path / "wide.jsonl"
+    with path.open("w") as f:
+        w = TraceWriter(f, wide)
+        for event, commands in run.log:
+            w.write(event, commands)
+    assert json.loads(path.read_text().splitlines()[0])["deadlines"] == {
+        "decision_deadline_ticks": 8, "chunk_deadline_ticks": 6}
+    assert main(["trace", "check", str(path)]) == 0
+    assert "every invariant holds" in capsys.readouterr().out
+    headless = tmp_path / "headless.jsonl"
+    headless.write_text("\n".join(path.read_text().splitlines()[1:]) + "\n")
+    assert main(["trace", "check", str(headless), "--json"]) == 1  # the 4-tick spec: it was hung
+    report = json.loads(capsys.readouterr().out)
+    assert report["first_violation"]["invariant"] == "input_decided" and report["conformance"]
+    bad = tmp_path / "bad.jsonl"
+    lines = path.read_text().splitlines()
+    bad.write_text("\n".join([lines[0].replace('"decision_deadline_ticks": 8', '"decision_deadline_ticks": 12'),
+                              *lines[1:]]) + "\n")
+    capsys.readouterr()
+    assert main(["trace", "check", str(bad)]) == 2
+    assert "12" in capsys.readouterr().err
 
 
 def test_trace_check_names_the_first_violated_invariant(tmp_path, capsys):

@@ -28,28 +28,24 @@ SMALL = RobotConfig(cameras=CameraConfig(front_size=(32, 32)))
 
 
 def spec_with_deadlines(ticks: int) -> Spec:
-    """The shipped spec with both deadlines (decision and chunk) at ``ticks``.
+    """The shipped spec with both deadlines (decision and chunk) at ``ticks``, its
+    deployment range widened to admit them: a test's own spec, not one that ships.
 
     For real-clock tests whose subject is not a deadline: with the spec's 4 ticks (200 ms)
     a chunk call leaves about 1.5 ticks free, and one stall of a loaded machine (a
     descheduled child process, a slow software render) is then a deadline fault that
     fails a test about something else. A model that never answers is still a fault.
-
-    The two invariants whose bounds follow from the deadlines follow them here (the
-    monitor judges every run): an utterance is decided within the decision deadline, a
-    requested chunk is answered or the arm stopped in the tick before the chunk deadline."""
+    The invariant bounds written in terms of the deadlines follow them (the monitor
+    judges every run)."""
     data, source = load_spec_data()
-    data["timing"]["decision_deadline_ticks"] = ticks
-    data["timing"]["chunk_deadline_ticks"] = ticks
-    bounds = {"input_decided": ticks, "never_without_a_plan": ticks - 1}
-    invariants = {inv["id"]: inv for inv in data["invariants"]}
-    for name, within in bounds.items():
-        invariants[name]["within_ticks"] = within
+    for key in ("decision_deadline_ticks", "chunk_deadline_ticks"):
+        data["timing"][key] = ticks
+        data["deployment"][key]["max"] = max(ticks, data["deployment"][key]["max"])
     return spec_from_data(data, source)
 
 
 # deadlines of 12 ticks (600 ms), and the chunk pace of the shipped spec's default
-# (deadline - 3 = 1 tick) given as a number, so that chunks come as often as they do there
+# (slow bound - 3 = 1 tick) given as a number, so that chunks come as often as they do there
 WIDE_DEADLINES = spec_with_deadlines(12)
 WIDE_PACE_TICKS = 1
 

@@ -59,6 +59,10 @@ class Tracked:
     request_age: dict[str, int] = field(default_factory=dict)
     robot: AbstractRobot = AbstractRobot()
     stop_uid: int | None = None  # utterance of the latest stop phrase heard (the model-free path)
+    # what the core has warned about as slow and still waits for: turns, and the epochs of
+    # chunk requests (a new request of the epoch is a new wait)
+    slow_turns: set[int] = field(default_factory=set)
+    slow_epochs: set[int] = field(default_factory=set)
 
 
 @dataclass
@@ -73,6 +77,9 @@ class Segment:
     thinking_at_start: frozenset[str] = frozenset()  # models with an undecided turn when the step began
     waiting_at_start: frozenset[str] = frozenset()  # models waiting for a chunk when the step began
     ages_at_start: tuple[dict[str, int], dict[str, int]] = ({}, {})  # model -> age of its turn, its request
+    # models whose undecided turn / unanswered request has been warned about as slow (before
+    # the step, or earlier in it)
+    slow_at_start: tuple[set[str], set[str]] = (set(), set())
 
 
 @dataclass
@@ -161,6 +168,33 @@ def _early_deadline(p: Position) -> bool:
     return False
 
 
+def _unwarned_deadline(p: Position) -> bool:
+    """A deadline fault for what the core had not warned about as slow first."""
+    c = p.cmd
+    if not _is(c, ev.FaultRecorded) or c.model is None:
+        return False
+    slow_turns, slow_requests = p.seg.slow_at_start  # the fault's own reaction ends the turn first
+    if c.reason == "decision deadline":
+        return c.model not in slow_turns
+    if c.reason == "chunk deadline":
+        return c.model not in slow_requests
+    return False
+
+
+def _early_slow_warning(p: Position) -> bool:
+    """A slow warning before the slow bound has passed, or about what the model did not owe."""
+    c = p.cmd
+    if not _is(c, ev.Slow):
+        return False
+    t = p.t
+    if c.what == "decision":
+        live = t.live_turns.get(c.tag)
+        age = t.turn_age.get(c.tag, 0)
+        return live is None or live[0] != c.model or age < p.timing.decision_slow_ticks
+    age = t.request_age.get(c.model, 0)
+    return t.waiting_chunk.get(c.model) != c.tag or age < p.timing.chunk_slow_ticks
+
+
 def _stale_chunk(p: Position) -> bool:
     return _is(p.cmd, ev.ExecuteChunk) and p.t.alive_epoch.get(p.cmd.model) != p.cmd.epoch
 
@@ -183,6 +217,8 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "foreign_end": ((ev.CancelActionLoop,), False),
     "foreign_output": ((ev.Decided, ev.StartActionLoop, ev.Speak), False),
     "early_deadline": ((ev.FaultRecorded,), False),
+    "unwarned_deadline": ((ev.FaultRecorded,), False),
+    "early_slow_warning": ((ev.Slow,), False),
     "robot_motion_commanded": ((ev.ExecuteChunk, ev.Retract), False),
     "acted_despite_stop": ((ev.Decided,), False),
 }
@@ -196,6 +232,8 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "robot_motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract)),
     "foreign_output": _foreign_output,
     "early_deadline": _early_deadline,
+    "unwarned_deadline": _unwarned_deadline,
+    "early_slow_warning": _early_slow_warning,
     "acted_despite_stop": _acted_despite_stop,
     "estop_latch": lambda p: p.t.estop_latch,
     "motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract, ev.StartActionLoop)),

@@ -21,6 +21,9 @@ def register(sub: Any) -> None:
                    help="environment bound: events between two ticks (default: each world's own)")
     p.add_argument("--world", action="append", default=None, metavar="NAME",
                    help="explore this world (repeatable; default: base). One of: " + ", ".join(_world_names()))
+    p.add_argument("--deployments", action="store_true",
+                   help="explore the worlds once for every combination of deadlines in the spec's "
+                        "deployment range (what a deployment may set; minutes)")
     p.add_argument("--deep", action="store_true",
                    help="explore every focused world and three arrivals a tick (what CI runs; minutes)")
     p.add_argument("--max-states", type=int, default=2_000_000, metavar="N",
@@ -92,6 +95,8 @@ def _verify(args: argparse.Namespace) -> int:
         raise InputError(f"--max-states: must be >= 1, got {args.max_states}")
     data, source = load_spec_data(args.spec)
     spec = spec_from_data(data, source)
+    if args.deployments:
+        return _verify_deployments(args, spec, source)
     result = check_worlds(spec, _worlds(args), max_states=args.max_states)
     if args.json:
         print(json.dumps(result.to_json()))
@@ -118,6 +123,36 @@ def _verify(args: argparse.Namespace) -> int:
             print(f"INCOMPLETE: {unfinished} not explored whole (past --max-states {args.max_states}): "
                   "no proof; a state that grows without bound (a leak) looks like this")
     return 0 if result.ok and result.complete else 1
+
+
+def _verify_deployments(args: argparse.Namespace, spec: Any, source: str) -> int:
+    """Every deadline combination the spec lets a deployment set, each explored whole."""
+    from vita_e.fsm.checker import check_worlds
+
+    worlds = _worlds(args)
+    rows: list[dict[str, Any]] = []
+    if not args.json:
+        print(f"spec {source}: {len(spec.deployment.combinations())} deadline combinations, "
+              f"world(s) {', '.join(worlds)}", flush=True)
+    for decision, chunk in spec.deployment.combinations():
+        result = check_worlds(spec.with_deadlines(decision, chunk, source), worlds, max_states=args.max_states)
+        violated = sorted(k for k, v in result.invariants.items() if v != "holds")
+        row = {"decision_deadline_ticks": decision, "chunk_deadline_ticks": chunk, "states": result.states,
+               "transitions": result.transitions, "seconds": round(result.seconds, 2),
+               "complete": result.complete, "violated": violated}
+        rows.append(row)
+        if not args.json:
+            verdict = ("every invariant holds" if not violated else f"VIOLATED: {', '.join(violated)}") \
+                + ("" if result.complete else f" (INCOMPLETE past --max-states {args.max_states}: no proof)")
+            print(f"  decision {decision:2d}, chunk {chunk:2d} ticks: {result.states:9d} states, "
+                  f"{result.seconds:7.1f} s: {verdict}", flush=True)
+    ok = all(r["complete"] and not r["violated"] for r in rows)
+    if args.json:
+        print(json.dumps({"deployments": rows, "ok": ok}))
+    else:
+        print(f"{'every' if ok else 'NOT every'} deployment proven: {sum(r['states'] for r in rows)} states "
+              f"in {sum(r['seconds'] for r in rows):.0f} s")
+    return 0 if ok else 1
 
 
 def _verify_mutants(args: argparse.Namespace) -> int:
@@ -177,10 +212,20 @@ def _diagram(args: argparse.Namespace) -> int:
 
 
 def _trace_check(args: argparse.Namespace) -> int:
-    from vita_e.fsm.spec import load_spec
-    from vita_e.fsm.trace import check_trace, read_trace
+    from vita_e.fsm.spec import DEADLINES, SpecError, load_spec
+    from vita_e.fsm.trace import check_trace, read_trace, trace_deadlines
 
     spec = load_spec(args.spec)
+    deadlines = trace_deadlines(args.file)
+    if deadlines is not None:  # judged by the bounds of the deployment that ran it
+        if "invalid" in deadlines:
+            raise InputError(f"{args.file}:1: header field 'deadlines' must map "
+                             f"{' and '.join(DEADLINES)} to whole numbers of ticks")
+        try:
+            spec = spec.with_deadlines(deadlines["decision_deadline_ticks"], deadlines["chunk_deadline_ticks"],
+                                       source=f"{args.file}:1 (header 'deadlines')")
+        except SpecError as exc:
+            raise InputError(str(exc)) from None
     report = check_trace(spec, read_trace(args.file), conformance=not args.no_conformance)
     if args.json:
         print(json.dumps(report.to_json()))

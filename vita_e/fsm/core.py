@@ -551,14 +551,21 @@ class Core:
             self._apply(item)
             self._drain_errors()
         self._estop_seq = None
+        timing = self.spec.timing
         for slot in self._by_role():
+            # slow is a warning, the deadline a fault (the model is declared hung): a slower
+            # computer gets a record of it, not a stopped robot
             if slot.state == "thinking":
                 slot.age += 1
-                if slot.age >= self.spec.timing.decision_deadline_ticks:
+                if slot.age == timing.decision_slow_ticks and slot.turn is not None:
+                    self._emit(ev.Slow(slot.name, "decision", slot.turn, slot.age))  # type: ignore[arg-type]
+                if slot.age >= timing.decision_deadline_ticks:
                     self._apply(_Pending(0, "deadline", slot.name, {"reason": "decision deadline"}))
             if slot.chunk_wait is not None and slot.state == "acting":
                 slot.chunk_wait += 1
-                if slot.chunk_wait >= self.spec.timing.chunk_deadline_ticks:
+                if slot.chunk_wait == timing.chunk_slow_ticks and slot.epoch is not None:
+                    self._emit(ev.Slow(slot.name, "chunk", slot.epoch, slot.chunk_wait))  # type: ignore[arg-type]
+                if slot.chunk_wait >= timing.chunk_deadline_ticks:
                     self._apply(_Pending(0, "deadline", slot.name, {"reason": "chunk deadline"}))
             self._drain_errors()
 

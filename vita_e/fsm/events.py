@@ -256,6 +256,20 @@ class Dropped(_Wire):
 
 
 @dataclass(frozen=True, slots=True)
+class Slow(_Wire):
+    """Trace record: a model still owes what it was asked (``what``: its turn's decision or
+    a requested chunk) after the spec's slow bound (``ticks``). A warning, not a fault: the
+    core waits on up to the deadline, where it declares the model hung. ``tag``: the turn
+    or the chunk's epoch."""
+
+    kind: ClassVar[str] = "slow"
+    model: ModelName
+    what: Literal["decision", "chunk"]
+    tag: int
+    ticks: int
+
+
+@dataclass(frozen=True, slots=True)
 class FaultRecorded(_Wire):
     kind: ClassVar[str] = "fault_recorded"
     model: ModelName | None
@@ -264,14 +278,14 @@ class FaultRecorded(_Wire):
 
 Command = (StartInference | CancelInference | StartActionLoop | RequestChunk | CancelActionLoop
            | ExecuteChunk | Halt | Retract | Speak | StopSpeech | Decided | Applied | Dropped
-           | FaultRecorded)
+           | Slow | FaultRecorded)
 
 _EVENT_TYPES = {c.kind: c for c in (Utterance, ModelOutput, SpeechFinished, ChunkReady, ChunkExecuted,
                                      TaskComplete, RetractionDone, Tick, EStop, EStopReset, StopHeard,
                                      Fault)}
 _COMMAND_TYPES = {c.kind: c for c in (StartInference, CancelInference, StartActionLoop, RequestChunk,
                                        CancelActionLoop, ExecuteChunk, Halt, Retract, Speak, StopSpeech,
-                                       Decided, Applied, Dropped, FaultRecorded)}
+                                       Decided, Applied, Dropped, Slow, FaultRecorded)}
 
 
 def _from_dict(table: dict[str, type], data: Any, what: str) -> Any:

@@ -150,12 +150,16 @@ class Monitor:
         thinking = frozenset(m for m, _ in t.live_turns.values())
         waiting = frozenset(t.waiting_chunk)
         ages = ({m: t.turn_age.get(turn, 0) for turn, (m, _) in t.live_turns.items()}, dict(t.request_age))
-        seg = Segment(None, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting, ages)
+        # models warned about as slow for what they owe: before this step, or earlier in it
+        # (a warning and the deadline in the same tick; the fault's reaction ends the turn)
+        slow = ({m for turn, (m, _) in t.live_turns.items() if turn in t.slow_turns},
+                {m for m, epoch in t.waiting_chunk.items() if epoch in t.slow_epochs})
+        seg = Segment(None, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting, ages, slow)
         for cmd in commands:
             cls = type(cmd)
             if cls is ev.Applied:
                 seg = Segment(cmd.pattern, self._moving(), False, bool(t.alive_epoch), False, thinking, waiting,
-                              ages)
+                              ages, slow)
             plans = self._plans_at.get(cls)
             if plans is None:
                 plans = self._plans_at[cls] = [p for p in self._always if not p.end_only and (
@@ -170,6 +174,8 @@ class Monitor:
                 seg.disturbed = True
             if cls is ev.Retract:
                 seg.retracted = True
+            elif cls is ev.Slow:
+                slow[cmd.what != "decision"].add(cmd.model)
             self._observe_command(cmd)
         pos = Position(event, None, view, self.t, seg, self.spec.timing)
         for plan in self._at_end:
@@ -240,6 +246,7 @@ class Monitor:
         one streams on: the rest of its speech may still come)."""
         self.t.live_turns.pop(turn, None)
         self.t.turn_age.pop(turn, None)
+        self.t.slow_turns.discard(turn)
         if cancelled:
             self.t.received.pop(turn, None)
             self._parsers.pop(turn, None)
@@ -265,6 +272,7 @@ class Monitor:
         elif isinstance(event, ev.ChunkReady | ev.TaskComplete):
             if t.waiting_chunk.get(event.model) == event.epoch:
                 del t.waiting_chunk[event.model]
+                t.slow_epochs.discard(event.epoch)
             if isinstance(event, ev.TaskComplete):
                 t.ends_reported.add((event.model, event.epoch))
         elif isinstance(event, ev.EStop):
@@ -328,6 +336,9 @@ class Monitor:
         elif isinstance(cmd, ev.RequestChunk):
             t.waiting_chunk[cmd.model] = cmd.epoch
             t.request_age[cmd.model] = 1  # requested at a tick: that tick counts
+            t.slow_epochs.discard(cmd.epoch)
+        elif isinstance(cmd, ev.Slow):
+            (t.slow_turns if cmd.what == "decision" else t.slow_epochs).add(cmd.tag)
         elif isinstance(cmd, ev.StartActionLoop):
             t.alive_epoch[cmd.model] = cmd.epoch
             t.owed_task = t.owed_by = None
@@ -337,9 +348,11 @@ class Monitor:
                 t.request_age.pop(cmd.model, None)
             if t.waiting_chunk.get(cmd.model) == cmd.epoch:
                 del t.waiting_chunk[cmd.model]
+            t.slow_epochs.discard(cmd.epoch)
         elif isinstance(cmd, ev.Halt):
             t.alive_epoch.clear()
             t.waiting_chunk.clear()
+            t.slow_epochs.clear()
             t.request_age.clear()
             t.retraction_open = None
             t.owed_task = t.owed_by = None

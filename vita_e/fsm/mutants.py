@@ -23,7 +23,7 @@ from vita_e.errors import InputError
 from vita_e.fsm.checker import check
 from vita_e.fsm.environment import EnvBounds
 from vita_e.fsm.shipped_files import spec_file
-from vita_e.fsm.spec import SpecError, spec_from_data
+from vita_e.fsm.spec import DEADLINES, SpecError, resolve_bounds, spec_from_data
 
 EQUIVALENT_PATH = spec_file("equivalent_mutants.yaml")
 
@@ -84,14 +84,23 @@ def generate(data: dict[str, Any]) -> Iterator[Mutant]:
         def swap(d: dict[str, Any], i: int = i) -> None:
             d["priorities"][i], d["priorities"][i + 1] = d["priorities"][i + 1], d["priorities"][i]
         yield mutate(f"swap_priorities:{pr[i]}<->{pr[i + 1]}", f"swap priorities {pr[i]} and {pr[i + 1]}", swap)
-    for key in ("decision_deadline_ticks", "chunk_deadline_ticks"):
-        yield mutate(f"widen:{key}", f"widen timing.{key} by one tick",
-                     lambda d, key=key: d["timing"].__setitem__(key, d["timing"][key] + 1))
-    for i, inv in enumerate(data["invariants"]):
-        if inv.get("within_ticks", 0) > 1:
-            yield mutate(f"tighten:{inv['id']}", f"tighten {inv['id']} to {inv['within_ticks'] - 1} ticks",
-                         lambda d, i=i: d["invariants"][i].__setitem__("within_ticks",
-                                                                        d["invariants"][i]["within_ticks"] - 1))
+    resolved = resolve_bounds(data, "<mutant>")["invariants"]
+    for key in DEADLINES:
+        # a bound that follows the deadline moves with it (a deployment's choice, proven by
+        # `verify --deployments`); what breaks is a deadline widened past a bound left behind
+        def widen(d: dict[str, Any], key: str = key) -> None:
+            d["timing"][key] += 1
+            for inv, fixed in zip(d["invariants"], resolved, strict=True):
+                if isinstance(inv.get("within_ticks"), str) and key in inv["within_ticks"]:
+                    inv["within_ticks"] = fixed["within_ticks"]
+        yield mutate(f"widen:{key}", f"widen timing.{key} by one tick, the bounds that follow it left behind",
+                     widen)
+    for i, inv in enumerate(resolved):
+        bound = inv.get("within_ticks", 0)
+        if isinstance(bound, int) and bound > 1:
+            yield mutate(f"tighten:{inv['id']}", f"tighten {inv['id']} to {bound - 1} ticks",
+                         lambda d, i=i, bound=bound: d["invariants"][i].update(within_ticks=bound - 1,
+                                                                                within=None))
     for cause in ("estop", "halt"):
         yield mutate(f"weaken_stop:{cause}", f"stop category of {cause} raised to 2",
                      lambda d, cause=cause: d["timing"]["stop_category"].__setitem__(cause, 2))

@@ -56,11 +56,41 @@ class StopTicks(_Strict):
 class Timing(_Strict):
     control_hz: StrictInt = Field(gt=0)
     chunk_size: StrictInt = Field(gt=0)
+    # past the slow bound the core warns (a Slow record); past the deadline it declares the
+    # model hung (a fault). The deadlines are a deployment's to set (Deployment).
+    decision_slow_ticks: StrictInt = Field(gt=0)
     decision_deadline_ticks: StrictInt = Field(gt=0)
+    chunk_slow_ticks: StrictInt = Field(gt=0)
     chunk_deadline_ticks: StrictInt = Field(gt=0)
     speech_words_per_second: float = Field(gt=0)
     stop_category: StopCategories = StopCategories()
     stop_ticks: StopTicks = StopTicks()
+
+
+class TickRange(_Strict):
+    """An inclusive range of ticks."""
+
+    min: StrictInt = Field(gt=0)
+    max: StrictInt = Field(gt=0)
+
+    def values(self) -> range:
+        return range(self.min, self.max + 1)
+
+
+DEADLINES: tuple[str, ...] = ("decision_deadline_ticks", "chunk_deadline_ticks")
+
+
+class Deployment(_Strict):
+    """The timing a deployment may set, each deadline within its range: a slower or busier
+    computer gives its models longer before they count as hung (``Spec.with_deadlines``).
+    ``vita-e verify --deployments`` proves the invariants for every combination."""
+
+    decision_deadline_ticks: TickRange
+    chunk_deadline_ticks: TickRange
+
+    def combinations(self) -> list[tuple[int, int]]:
+        return [(d, c) for d in self.decision_deadline_ticks.values()
+                for c in self.chunk_deadline_ticks.values()]
 
 
 class TokenDef(_Strict):
@@ -142,6 +172,10 @@ class Invariant(_Strict):
     trigger: str | None = None
     response: str | None = None
     within_ticks: StrictInt | None = Field(default=None, gt=0)
+    # where the bound follows the timing: the expression it was resolved from at load
+    # ("decision_deadline_ticks", "chunk_deadline_ticks - 1"), so that a deployment's own
+    # deadlines move the bound with them (see resolve_bounds)
+    within: str | None = None
     source: str | None = None
     target: str | None = None
     without: list[str] = []  # leads-to: event kinds the path to the target may not use
@@ -151,6 +185,7 @@ class Spec(_Strict):
     spec_version: str
     name: str
     timing: Timing
+    deployment: Deployment
     control_language: ControlLanguage
     model_machine: ModelMachine
     role_machine: RoleMachine
@@ -170,6 +205,59 @@ class Spec(_Strict):
     @property
     def role_triggers(self) -> list[str]:
         return list(dict.fromkeys(t.trigger for t in self.role_machine.transitions))
+
+    def with_deadlines(self, decision: int | None = None, chunk: int | None = None,
+                       source: str = "<spec>") -> Spec:
+        """This spec with a deployment's deadlines (None: keep the spec's own); the
+        invariant bounds written in terms of them follow. A value outside the spec's
+        deployment range is a SpecError."""
+        data = self.model_dump(mode="python")
+        for key, value in zip(DEADLINES, (decision, chunk), strict=True):
+            if value is not None:
+                data["timing"][key] = value
+        return spec_from_data(data, source)
+
+
+# ---------------------------------------------------------------------------
+# Invariant bounds that follow the timing: "NAME", "NAME - k" or "NAME + k", NAME a
+# whole-tick field of the timing section.
+def _bound_of(expr: str, timing: Any) -> int | None:
+    tree = ast.parse(expr.strip(), mode="eval").body
+    offset = 0
+    if isinstance(tree, ast.BinOp) and isinstance(tree.op, ast.Add | ast.Sub) \
+            and isinstance(tree.right, ast.Constant) and type(tree.right.value) is int:
+        offset = tree.right.value if isinstance(tree.op, ast.Add) else -tree.right.value
+        tree = tree.left
+    if not isinstance(tree, ast.Name):
+        raise ValueError("expected a timing field, optionally plus or minus a whole number")
+    if tree.id not in Timing.model_fields or Timing.model_fields[tree.id].annotation is not int:
+        raise ValueError(f"{tree.id!r} is not a whole-tick field of the timing section")
+    value = timing.get(tree.id) if isinstance(timing, dict) else None
+    if type(value) is not int:
+        return None  # the timing section itself is wrong: validation names that field
+    return value + offset
+
+
+def resolve_bounds(data: Any, source: str) -> Any:
+    """``data`` with every invariant bound given as an expression of the timing resolved
+    to its number (and the expression kept in ``within``); the input is not changed."""
+    invariants = data.get("invariants") if isinstance(data, dict) else None
+    if not isinstance(invariants, list):
+        return data
+    out = dict(data)
+    out["invariants"] = []
+    for i, inv in enumerate(invariants):
+        if isinstance(inv, dict) and isinstance(inv.get("within", inv.get("within_ticks")), str):
+            field = "within" if isinstance(inv.get("within"), str) else "within_ticks"
+            expr = inv[field]
+            try:
+                bound = _bound_of(expr, data.get("timing"))
+            except (SyntaxError, ValueError) as exc:
+                raise SpecError(f"{source}: invariants[{i}].{field}: {exc} (value {expr!r})") from None
+            if bound is not None:
+                inv = {**inv, "within": expr.strip(), "within_ticks": bound}
+        out["invariants"].append(inv)
+    return out
 
 
 # ---------------------------------------------------------------------------
@@ -219,6 +307,25 @@ def _cross_checks(spec: Spec) -> Iterable[tuple[str, Any, str]]:
     role_names = [s.name for s in rm.states]
     if sorted(role_names) != ["active", "standby"]:
         yield "role_machine.states", role_names, "the role machine has exactly the states active and standby"
+
+    timing, deployment = spec.timing, spec.deployment
+    for what in ("decision", "chunk"):
+        slow, deadline = getattr(timing, f"{what}_slow_ticks"), getattr(timing, f"{what}_deadline_ticks")
+        if slow > deadline:
+            yield f"timing.{what}_slow_ticks", slow, f"past {what}_deadline_ticks ({deadline}): " \
+                "a model must be warned about before it is declared hung"
+        span = getattr(deployment, f"{what}_deadline_ticks")
+        if span.min > span.max:
+            yield f"deployment.{what}_deadline_ticks", f"{span.min}..{span.max}", "min above max"
+        elif not span.min <= deadline <= span.max:
+            yield f"timing.{what}_deadline_ticks", deadline, \
+                f"outside the deployment range {span.min}..{span.max} (deployment.{what}_deadline_ticks)"
+        if span.min < slow:
+            yield f"deployment.{what}_deadline_ticks", f"{span.min}..{span.max}", \
+                f"starts below {what}_slow_ticks ({slow})"
+    if deployment.chunk_deadline_ticks.max >= timing.chunk_size:
+        yield "deployment.chunk_deadline_ticks", deployment.chunk_deadline_ticks.max, \
+            f"not under chunk_size ({timing.chunk_size}): the robot could run out of a chunk while it waits"
 
     decisions = {t.decision for t in spec.control_language.tokens}
     for needed in ("respond", "act", "halt", "end", "ignore"):
@@ -324,6 +431,7 @@ def spec_from_data(data: Any, source: str = "<spec>") -> Spec:
     """Validate already-parsed spec data (used by the loader and the mutant generator)."""
     if not isinstance(data, dict):
         raise SpecError(f"{source}: (top level): expected a mapping, got {type(data).__name__}")
+    data = resolve_bounds(data, source)
     try:
         spec = Spec.model_validate(data)
     except ValidationError as exc:

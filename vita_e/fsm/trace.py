@@ -21,7 +21,7 @@ from vita_e.errors import InputError
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import Core
 from vita_e.fsm.monitors import Monitor, Violation
-from vita_e.fsm.spec import Spec
+from vita_e.fsm.spec import DEADLINES, Spec
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,8 +38,9 @@ class TraceWriter:
     def __init__(self, stream: IO[str], spec: Spec | None = None) -> None:
         self._stream = stream
         self._step = 0
-        if spec is not None:
-            stream.write(json.dumps({"spec_version": spec.spec_version, "spec": spec.name}) + "\n")
+        if spec is not None:  # the deadlines it was deployed with: the monitors' bounds follow them
+            stream.write(json.dumps({"spec_version": spec.spec_version, "spec": spec.name,
+                                     "deadlines": deadlines_of(spec)}) + "\n")
 
     def write(self, event: ev.Event, commands: Iterable[ev.Command], view: dict[str, Any] | None = None) -> None:
         self._step += 1
@@ -48,6 +49,26 @@ class TraceWriter:
         if view is not None:
             record["view"] = view
         self._stream.write(json.dumps(record) + "\n")
+
+
+def deadlines_of(spec: Spec) -> dict[str, int]:
+    return {key: getattr(spec.timing, key) for key in DEADLINES}
+
+
+def trace_deadlines(path: str | Path) -> dict[str, int] | None:
+    """The deadlines a trace's header says its run was deployed with (None: no header, or
+    one written before deadlines were a deployment's to set)."""
+    try:
+        with Path(path).open(encoding="utf-8") as handle:
+            first = handle.readline()
+        header = json.loads(first)
+    except (OSError, ValueError):
+        return None  # read_trace names what is wrong with the file
+    found = header.get("deadlines") if isinstance(header, dict) and "event" not in header else None
+    if not isinstance(found, dict) or set(found) != set(DEADLINES) \
+            or not all(type(v) is int for v in found.values()):
+        return None if found is None else {"invalid": 0}
+    return found
 
 
 def read_trace(path: str | Path) -> Iterator[TraceStep]:
