@@ -21,6 +21,7 @@ from tests.runtime.conftest import (
     assert_a_cancel_stops_the_turn_within_one_piece,
 )
 from vita_e.fsm import events as ev
+from vita_e.fsm.spec import load_spec
 from vita_e.robot.scene import make_scene
 from vita_e.robot.sim import MujocoRobot
 from vita_e.runtime import ModelInstance, Runtime, RuntimeConfig
@@ -309,20 +310,78 @@ def test_the_newest_frame_is_handed_over_only_while_it_is_a_tick_old() -> None:
 
 def test_slow_chunk_calls_observe_earlier_instead_of_missing_the_chunk_deadline(robot) -> None:
     """A chunk call of ~100 ms: with the fixed one-tick wait before it observes, it
-    arrives after the spec's chunk deadline; the real clock's default wait shrinks to fit."""
+    arrives after the chunk's slow bound (4 ticks) and is reported slow, chunk after
+    chunk; the real clock's default wait shrinks to fit and is rarely late. The deadline
+    (6 ticks, where the model would be declared hung) leaves what a loaded machine's
+    stalls need: the subject is the wait, not the deadline."""
     outcome = {}
+    spec = load_spec().with_deadlines(chunk=6)
     for pace in (1, None):
         models = tuple(ModelInstance(SlowController(dict(REPLIES), piece_s=0.001),
                                      DriftExpert(delay_s=0.1)) for _ in range(2))
-        with Runtime(models, robot, config=RuntimeConfig(clock="real",
-                                                         chunk_pace_ticks=pace)) as rt:
+        with Runtime(models, robot, spec=spec,
+                     config=RuntimeConfig(clock="real", chunk_pace_ticks=pace)) as rt:
             rt.say("pick up the can")
             rt.run_for(2.0)
             waits = [rt.chunk_wait(m) for m in ("I", "II")]
-        late = [f for f in rt.record.faults if f["reason"] == "chunk deadline"]
+        slow = [w for w in rt.record.slow if w["what"] == "chunk"]
         executed = [c for c in rt.record.commands if isinstance(c.item, ev.ExecuteChunk)]
-        outcome[pace] = (late, executed, waits)
-    assert outcome[1][0], "the fixed wait was expected to miss the deadline"
-    late, executed, waits = outcome[None]
-    assert not late and len(executed) >= 8
+        outcome[pace] = (slow, executed, waits, rt.record.faults)
+    slow_fixed, executed_fixed, _, _ = outcome[1]
+    assert len(slow_fixed) >= len(executed_fixed) // 2, "the fixed wait was expected to run late"
+    slow, executed, waits, faults = outcome[None]
+    assert not faults and len(executed) >= 8
+    assert len(slow) < len(slow_fixed)
     assert min(waits) < 0.5 * rt.period  # it observes well before the fixed tick
+
+
+class _LateController(SlowController):
+    """Test double: a scripted controller whose every turn starts answering after ``delay_s``."""
+
+    def __init__(self, replies, delay_s: float) -> None:
+        super().__init__(replies, piece_s=0.001)
+        self.delay_s = delay_s
+
+    def stream(self, inp):
+        if inp.text:
+            time.sleep(self.delay_s)
+        yield from super().stream(inp)
+
+
+def test_a_slow_decision_is_warned_about_and_waited_for_a_hung_one_is_a_fault(robot) -> None:
+    """A controller 250 ms late (5+ ticks): past the slow bound (4 ticks) it is warned
+    about; with a 12-tick deadline the answer is still taken, with the spec's own 4-tick
+    deadline the model is declared hung and the utterance failed."""
+    verdicts = {}
+    for name, spec in (("wide", WIDE_DEADLINES), ("tight", load_spec())):
+        models = tuple(ModelInstance(_LateController(dict(REPLIES), delay_s=0.25),
+                                     DriftExpert(delay_s=0.01)) for _ in range(2))
+        with Runtime(models, robot, spec=spec, **{"config": WIDE["config"]}) as rt:
+            uid = rt.say("what do you see")
+            rt.run_for(1.2)
+        decided = rt.record.decided(uid)
+        verdicts[name] = (decided.outcome if decided else None,
+                          [w["what"] for w in rt.record.slow],
+                          [f["reason"] for f in rt.record.faults], rt.record.deadlines)
+    outcome, slow, faults, deadlines = verdicts["wide"]
+    assert outcome == "answered" and slow == ["decision"] and faults == []
+    assert deadlines["decision_deadline_ticks"] == 12 and deadlines["decision_slow_ticks"] == 4
+    outcome, slow, faults, _ = verdicts["tight"]
+    assert outcome == "failed" and slow == ["decision"] and faults == ["decision deadline"]
+
+
+def test_the_real_clock_deploys_the_widest_verified_deadlines_and_the_simulated_its_own(robot) -> None:
+    spec = load_spec()
+    span = spec.deployment
+    models = tuple(ModelInstance(SlowController(dict(REPLIES)), DriftExpert()) for _ in range(2))
+    with Runtime(models, robot, config=REAL) as real:
+        pass
+    with Runtime(models, robot) as sim:
+        pass
+    assert real.spec.timing.decision_deadline_ticks == span.decision_deadline_ticks.max
+    assert real.spec.timing.chunk_deadline_ticks == span.chunk_deadline_ticks.max
+    assert sim.spec.timing == spec.timing
+    # the invariant bounds written in terms of the deadlines moved with them
+    bounds = {inv.id: inv.within_ticks for inv in real.spec.invariants}
+    assert bounds["input_decided"] == span.decision_deadline_ticks.max
+    assert bounds["never_without_a_plan"] == span.chunk_deadline_ticks.max - 1

@@ -59,6 +59,10 @@ class RunRecord:
     ticks: list[TickSample] = field(default_factory=list)
     violations: list[dict[str, Any]] = field(default_factory=list)
     faults: list[dict[str, Any]] = field(default_factory=list)
+    # the core's slow warnings (a model past the slow bound, not yet hung), and the bounds
+    # the run was deployed with
+    slow: list[dict[str, Any]] = field(default_factory=list)
+    deadlines: dict[str, int] = field(default_factory=dict)
     successes: dict[int, float] = field(default_factory=dict)  # epoch -> time the sim judged it done
     loops: dict[int, tuple[str, str, float]] = field(default_factory=dict)  # epoch -> model, task, t
     calls: list[dict[str, Any]] = field(default_factory=list)  # model call timings
@@ -120,6 +124,8 @@ class RunRecord:
             "speech": [s.to_dict() for s in self.speech],
             "violations": self.violations,
             "faults": self.faults,
+            "slow": self.slow,
+            "deadlines": self.deadlines,
             "successes": {str(k): v for k, v in self.successes.items()},
             "loops": {str(k): list(v) for k, v in self.loops.items()},
             "calls": self.calls,

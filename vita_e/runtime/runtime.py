@@ -36,7 +36,7 @@ import numpy as np
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import Core
 from vita_e.fsm.monitors import Monitor
-from vita_e.fsm.spec import Spec, load_spec
+from vita_e.fsm.spec import Spec
 from vita_e.fsm.trace import TraceWriter
 from vita_e.hearing.stop_detector import StopDetector, StopVerdict
 from vita_e.robot.protocol import Observation, Robot, SnapshotCamera
@@ -50,6 +50,7 @@ from vita_e.runtime.clock import (
     set_switch_interval,
     thaw_heap,
 )
+from vita_e.runtime.deployment import deployed_spec
 from vita_e.runtime.latency import LatencyModel
 from vita_e.runtime.process_worker import ModelProcess, ProcessWorker, start_processes
 from vita_e.runtime.record import RunRecord, Stamped, TickSample, UserInput
@@ -77,8 +78,8 @@ class RuntimeConfig:
     mode: Mode = "dual"
     latency: LatencyModel = LatencyModel()
     # ticks a chunk request waits before it observes, so that a chunk runs for about
-    # pace + 2 ticks; the call must still arrive within the spec's chunk deadline
-    # (default: deadline - 3, which leaves one full tick for the call; under the real
+    # pace + 2 ticks; the call should still arrive within the spec's chunk slow bound
+    # (default: slow bound - 3, which leaves one full tick for the call; under the real
     # clock the default waits less when the model's recent chunk calls were slow, see
     # Runtime.chunk_wait; a number given here is kept as it is)
     chunk_pace_ticks: int | None = None
@@ -195,7 +196,7 @@ class Runtime:
         if len(models) != 2:
             raise ValueError(f"the runtime needs two model instances (I and II), got {len(models)}")
         self.config = config or RuntimeConfig()
-        self.spec = spec or load_spec()
+        self.spec = spec or deployed_spec(self.config.clock)
         self.core = Core(self.spec)
         self.monitor = Monitor(self.spec)
         self.robot = robot
@@ -207,12 +208,14 @@ class Runtime:
         timing = self.spec.timing
         self.period = 1.0 / timing.control_hz
         self.pace = (self.config.chunk_pace_ticks if self.config.chunk_pace_ticks is not None
-                     else max(0, timing.chunk_deadline_ticks - 3))
+                     else max(0, timing.chunk_slow_ticks - 3))
         self.speech = SpeechChannel(timing.speech_words_per_second)
         self.stops = _stop_detector(self.config)
         # real clock: the stop detector's embedding runs here, off the caller's thread
         self._meaning = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="stop-meaning")
         self.record = RunRecord(self.period)
+        self.record.deadlines = {key: getattr(timing, key) for key in (
+            "decision_slow_ticks", "decision_deadline_ticks", "chunk_slow_ticks", "chunk_deadline_ticks")}
         self.record.speech = self.speech.segments
         self._camera = CameraThread(robot) if (
             self.config.clock == "real" and self.config.render_off_loop
@@ -491,6 +494,9 @@ class Runtime:
             self.speech.cut(c.stream, now)
         elif isinstance(c, ev.FaultRecorded):
             self.record.faults.append({"t": round(now, 4), "model": c.model, "reason": c.reason})
+        elif isinstance(c, ev.Slow):
+            self.record.slow.append({"t": round(now, 4), "model": c.model, "what": c.what,
+                                     "ticks": c.ticks})
 
     def _remember_scene(self, c: ev.StartActionLoop) -> None:
         """The new loop's reference image: what the turn that accepted the task saw, or
@@ -602,7 +608,7 @@ class Runtime:
         job.finished = end
 
     CHUNK_SPANS = 8  # chunk calls remembered per model for chunk_wait
-    CHUNK_MARGIN_TICKS = 0.5  # what chunk_wait keeps free before the deadline's tick
+    CHUNK_MARGIN_TICKS = 0.5  # what chunk_wait keeps free before the slow bound's tick
 
     def chunk_wait(self, model: str) -> float:
         """Seconds a chunk request of ``model`` waits before it observes.
@@ -610,8 +616,8 @@ class Runtime:
         The simulated clock, or a pace given in the config: ``pace`` ticks. The real clock
         by default: as long as that, but no longer than lets the slowest of the model's
         last calls (observation and compute) finish half a tick before the tick at which
-        the core declares the chunk late - on a slower or busier machine the chunk
-        observes earlier instead of missing its deadline. Before its first call has been
+        the core reports the chunk slow - on a slower or busier machine the chunk
+        observes earlier instead of running late. Before its first call has been
         timed, a model does not wait."""
         fixed = self.pace * self.period
         if not self.clock.realtime or self.config.chunk_pace_ticks is not None:
@@ -619,7 +625,7 @@ class Runtime:
         spans = self._chunk_spans[model]
         if not spans:
             return 0.0
-        budget = (self.spec.timing.chunk_deadline_ticks - 1 - self.CHUNK_MARGIN_TICKS) \
+        budget = (self.spec.timing.chunk_slow_ticks - 1 - self.CHUNK_MARGIN_TICKS) \
             * self.period
         return min(fixed, max(0.0, budget - max(spans)))
 

@@ -43,6 +43,25 @@ def stop_options(args: argparse.Namespace) -> dict:
     return {"stop_phrases": files, "stop_detector": getattr(args, "stop_detector", "words+meaning")}
 
 
+def add_deadline_options(p: argparse.ArgumentParser) -> None:
+    for what, owed in (("decision", "a turn's decision"), ("chunk", "a requested chunk")):
+        p.add_argument(f"--{what}-deadline-ticks", type=int, default=None, metavar="N",
+                       help=f"ticks (of the control period) the core waits for {owed} before it "
+                            f"declares the model hung: any value in the spec's deployment range "
+                            f"(deployment.{what}_deadline_ticks; `vita-e verify --deployments` "
+                            "proves each). Default: the spec's own on the simulated clock, the "
+                            "range's widest on the real one (a loaded machine is slow, not hung: "
+                            "past the slow bound it is only warned about)")
+
+
+def deadline_spec(args: argparse.Namespace, clock: str, spec=None):  # -> Spec
+    """The spec with the deadlines of the flags (docs/runtime.md, "Deadlines that fit the machine")."""
+    from vita_e.runtime.deployment import deployed_spec
+
+    return deployed_spec(clock, getattr(args, "decision_deadline_ticks", None),  # type: ignore[arg-type]
+                         getattr(args, "chunk_deadline_ticks", None), spec)
+
+
 def add_workers_option(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", choices=("thread", "process"), default=None,
                    help="--clock real: each model instance in a process of its own "
@@ -85,7 +104,8 @@ def cmd_scenario_run(args: argparse.Namespace) -> int:
         if not espeak_available():
             raise InputError("--audio: espeak-ng is not installed (Debian: apt-get install espeak-ng)")
     out = Path(args.out)
-    session = ScenarioSession(load_models(args.controller, args.expert), config=config)
+    spec = deadline_spec(args, args.clock)
+    session = ScenarioSession(load_models(args.controller, args.expert), config=config, spec=spec)
     results = []
     try:
         for scn in scenarios:
@@ -124,6 +144,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--seed", type=int, default=0, help="first trial seed")
     q.add_argument("--clock", choices=("sim", "real"), default="sim")
     add_workers_option(q)
+    add_deadline_options(q)
     add_stop_options(q)
     q.add_argument("--mode", choices=MODES, default="dual",
                    help="dual (ours) or a baseline: sequential, chunk_halt")

@@ -62,7 +62,7 @@ def narrator(stream=None):  # -> callable(rt, seen) -> seen
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from vita_e.scenario.cli import runtime_config
+    from vita_e.scenario.cli import deadline_spec, runtime_config
     from vita_e.scenario.runner import ScenarioSession
     from vita_e.scenario.schema import load_scenario
 
@@ -72,7 +72,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     print(f"VITA-E demo: {scn.description.strip()}")
     print("loading two model instances (controller + action expert each) and the MuJoCo scene ...",
           flush=True)
-    session = ScenarioSession(config=config)
+    session = ScenarioSession(config=config, spec=deadline_spec(args, args.clock))
     try:
         r = session.run(scn, args.seed, out, video=not args.no_video, audio=args.audio,
                         narrate=narrator())
@@ -92,12 +92,13 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def register_demo(sub: argparse._SubParsersAction) -> None:
-    from vita_e.scenario.cli import add_stop_options, add_workers_option
+    from vita_e.scenario.cli import add_deadline_options, add_stop_options, add_workers_option
 
     p = sub.add_parser("demo", help="one narrated session: question, action, switch, stop, [END]")
     p.add_argument("--out", default="runs/demo", help="where the video, picture and trace go")
     p.add_argument("--clock", choices=("sim", "real"), default="sim")
     add_workers_option(p)
+    add_deadline_options(p)
     add_stop_options(p)
     # the shipped session: scene seed 0 + 1 with the experts' noise seeded 1 (another seed
     # is another table layout; the learned expert does not finish every one of them: with

@@ -43,8 +43,30 @@ def summarise(results: Sequence[TrialResult]) -> dict[str, Any]:
             "metrics": {k: _stats([r.metrics[k] for r in rs if k in r.metrics]) for k in keys},
             "expectations": {k: f"{a}/{b}" for k, (a, b) in expectations.items()},
             "failures": sorted({f for r in rs for f in r.failures})[:10],
+            **_hearing(rs),
         })
     return {"scenarios": out}
+
+
+def _hearing(rs: Sequence[TrialResult]) -> dict[str, int]:
+    """What the user said that came to nothing because a model was late (failed: declared
+    hung; undecided: no decision recorded at all), and the core's slow warnings."""
+    out = {"utterances": 0, "failed": 0, "undecided": 0, "slow_decisions": 0, "slow_chunks": 0}
+    for r in rs:
+        rec = r.record
+        if rec is None:
+            continue
+        for inp in rec.inputs:
+            if inp.kind == "utterance" and inp.uid is not None:
+                out["utterances"] += 1
+                decided = rec.decided(inp.uid)
+                if decided is None:
+                    out["undecided"] += 1
+                elif decided.outcome == "failed":
+                    out["failed"] += 1
+        for warning in rec.slow:
+            out["slow_decisions" if warning["what"] == "decision" else "slow_chunks"] += 1
+    return out
 
 
 def render_table(summary: dict[str, Any]) -> str:
@@ -86,6 +108,13 @@ def render_table(summary: dict[str, Any]) -> str:
         med = np.median([v["median"] for v in vals]) * 1000
         p95 = max(v["p95"] for v in vals) * 1000
         lines.append(f"  {k:24} {med:8.0f} / {p95:8.0f}   ({sum(v['n'] for v in vals)} trials)")
+    said = sum(s.get("utterances", 0) for s in rows)
+    if said:
+        lost = sum(s.get("failed", 0) for s in rows), sum(s.get("undecided", 0) for s in rows)
+        slow = sum(s.get("slow_decisions", 0) for s in rows), sum(s.get("slow_chunks", 0) for s in rows)
+        lines.append("")
+        lines.append(f"utterances: {said}; decided 'failed' (a model declared hung): {lost[0]}; without "
+                     f"a decision: {lost[1]}; slow warnings: {slow[0]} decisions, {slow[1]} chunks")
     fails = [(s["name"], f) for s in rows for f in s["failures"]]
     if fails:
         lines.append("")

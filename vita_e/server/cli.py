@@ -75,7 +75,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from vita_e.fsm.spec import load_spec
     from vita_e.robot.embodiment import PANDA
     from vita_e.runtime import RuntimeConfig
-    from vita_e.scenario.cli import stop_options
+    from vita_e.scenario.cli import deadline_spec, stop_options
     from vita_e.scenario.runner import load_models
     from vita_e.server.plain_policy import PlainPolicy, PolicyShape
     from vita_e.server.server import ServerConfig, VitaServer, tls_context
@@ -90,7 +90,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
                              "without one")
         print(f"vita-e serve: warning: listening on {args.host} without an API key (--insecure)",
               file=sys.stderr)
-    spec = load_spec(args.spec) if args.spec else load_spec()
+    spec = deadline_spec(args, "real", load_spec(args.spec) if args.spec else load_spec())
     emb = PANDA
     config = ServerConfig(
         host=args.host, port=_port(args.port), api_key=api_key, robot_key=_robot_key(args),
@@ -198,10 +198,22 @@ def cmd_client(args: argparse.Namespace) -> int:
         return 1
     finally:
         robot.close()
+    failed: list[str] = []
+    if args.timeline:  # the scenario's expectations, judged on what reached the robot
+        verdicts = client.view.judge(scn)
+        record.verdicts = [{"type": v.type, "after": v.after, "passed": v.passed, "why": v.why}
+                           for v in verdicts]
+        failed = [v.why for v in verdicts if not v.passed]
     out = record.write(Path(args.out) / "client_record.json")
     print(f"vita-e client: {record.ticks} ticks, {record.chunks} chunks, {len(record.halts)} "
           f"stops, {len(record.watchdog)} watchdog trips; record: {out}")
-    return 0
+    if args.timeline:
+        for why in failed:
+            print(f"vita-e client: expectation not met: {why}")
+        n = len(record.verdicts)
+        print(f"vita-e client: timeline {Path(args.timeline).name}: {n - len(failed)} of {n} "
+              f"expectations met" + ("" if not failed else " (exit 1)"))
+    return 1 if failed else 0
 
 
 def _stdin(client, quit_: threading.Event) -> None:  # noqa: ANN001 - RobotClient
@@ -227,7 +239,7 @@ def cmd_protocol_schema(args: argparse.Namespace) -> int:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from vita_e.scenario.cli import add_stop_options
+    from vita_e.scenario.cli import add_deadline_options, add_stop_options
 
     p = sub.add_parser("serve", help="host the dual-model runtime for a robot client "
                        "(websocket + msgpack; also an openpi policy endpoint)")
@@ -257,6 +269,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--watchdog-ticks", type=int, default=5)
     p.add_argument("--audio", action="store_true", help="render speech with espeak-ng")
     p.add_argument("--out", default="runs/serve", help="session traces and records")
+    add_deadline_options(p)
     add_stop_options(p)
     p.add_argument("--workers", choices=("process", "thread"), default="process",
                    help="each model instance in a process of its own, started once and "

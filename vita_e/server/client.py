@@ -51,6 +51,7 @@ from vita_e.runtime.clock import (
 from vita_e.runtime.robot_driver import RobotDriver, chunk_problem
 from vita_e.scenario.schema import Step
 from vita_e.server import messages as m
+from vita_e.server.robot_view import RobotView
 from vita_e.server.wire import ProtocolError, decode, encode
 
 log = logging.getLogger("vita_e.client")
@@ -96,6 +97,8 @@ class ClientRecord:
     decided_wall: dict[str, float] = field(default_factory=dict)  # id -> perf_counter
     at_rest: list[dict[str, Any]] = field(default_factory=list)  # robot stopped after a halt
     errors: list[dict[str, Any]] = field(default_factory=list)
+    notices: list[dict[str, Any]] = field(default_factory=list)  # the server's slow warnings and faults
+    verdicts: list[dict[str, Any]] = field(default_factory=list)  # a timeline's expectations, judged here
     reconnect_failures: list[dict[str, Any]] = field(default_factory=list)
     crash: dict[str, str] | None = None  # what ended the client before its run's end: error (and traceback)
     successes: list[dict[str, Any]] = field(default_factory=list)
@@ -163,6 +166,9 @@ class RobotClient:
         self._awaiting_rest = False
         self._inputs: queue.SimpleQueue[tuple[str, str]] = queue.SimpleQueue()
         self._ids = 0
+        self._label_of: dict[str, str] = {}  # utterance id -> the timeline's label for it
+        # the run as seen from here, for judging a timeline's expectations (robot_view)
+        self.view = RobotView(self.period)
         self._closing = threading.Event()
         self._fatal: str | None = None
         self._camera: CameraThread | None = None  # renders observations off the loop
@@ -292,14 +298,15 @@ class RobotClient:
     # ---- user input (thread-safe) ------------------------------------------------------
     def say(self, text: str, label: str | None = None) -> int:
         self._ids += 1
+        self._label_of[str(self._ids)] = label or str(self._ids)
         self._inputs.put(("say", f"{self._ids}\t{text}"))
         return self._ids
 
     def press_estop(self, label: str | None = None) -> None:
-        self._inputs.put(("estop", ""))
+        self._inputs.put(("estop", label or "estop"))
 
     def reset_estop(self, label: str | None = None) -> None:
-        self._inputs.put(("estop_reset", ""))
+        self._inputs.put(("estop_reset", label or "estop_reset"))
 
     @property
     def now(self) -> float:
@@ -392,6 +399,10 @@ class RobotClient:
             self._receiver.join(2.0)
 
     def _halt(self, category: int, cause: str) -> None:
+        if cause == "server: task_end" and self.task is not None:  # the core's [END] (robot_view)
+            self.view.event(self.t, self.tick, "task_complete", model=self.task[0], epoch=self.task[1])
+        self.view.command(self.t, self.tick, "halt", category=category, reason=cause)
+        self.view.robot_stops.append((self.t, category))
         self.driver.halt(category, cause, immediate=True)
         self.record.halts.append({"t": round(self.t, 4), "tick": self.tick, "category": category,
                                   "cause": cause, "wall": time.perf_counter()})
@@ -421,6 +432,8 @@ class RobotClient:
                 return
             self.driver.execute(msg.model, msg.epoch, msg.index, msg.actions, obs_tick=msg.obs_tick)
             self.record.chunks += 1
+            self.view.command(self.t, self.tick, "execute_chunk", model=msg.model, epoch=msg.epoch,
+                              index=msg.index)
         elif isinstance(msg, m.HaltMsg):
             self._halt(msg.category, f"server: {msg.reason}")
             self.task = None
@@ -435,6 +448,9 @@ class RobotClient:
             self.driver.start_task(msg.instruction)
             self.record.tasks.append({"t": t, "epoch": msg.epoch, "model": msg.model,
                                       "instruction": msg.instruction})
+            self.view.command(self.t, self.tick, "start_action_loop", model=msg.model,
+                              epoch=msg.epoch, instruction=msg.instruction)
+            self.view.loops[msg.epoch] = (msg.model, msg.instruction, self.t)
             self._monitor = _task_monitor(msg.instruction, msg.epoch)
             self._echo(f"[task] {msg.instruction}")
         elif isinstance(msg, m.RetractMsg):
@@ -442,20 +458,25 @@ class RobotClient:
                 self.record.refused_chunks.append({"t": t, "epoch": None, "index": None,
                                                    "why": "retraction refused: robot stopped"})
                 return
+            self.view.command(self.t, self.tick, "retract", retraction=msg.retraction)
             if not self.driver.retract(msg.retraction):
                 self._report_items.append(m.ReportItem(type="fault", detail="cannot retract"))
         elif isinstance(msg, m.CancelMsg):
+            self.view.command(self.t, self.tick, "cancel_action_loop", model=msg.model, epoch=msg.epoch)
             self.driver.cancel_loop(msg.model, msg.epoch)
             if self.task == (msg.model, msg.epoch):
                 self.task = None
         elif isinstance(msg, m.SpeechMsg):
             self.speaking_until = self.t + len(msg.text.split()) / msg.words_per_second
             self.record.speech.append({"t": t, "stream": msg.stream, "text": msg.text})
+            self.view.spoken(self.t, self.tick, msg.stream, msg.model, msg.turn, msg.text,
+                             msg.words_per_second)
             self._echo(f"[robot says] {msg.text}")
         elif isinstance(msg, m.SpeechCutMsg):
             self.speaking_until = self.t
             self.record.speech.append({"t": t, "stream": msg.stream, "cut": True,
                                        "spoken": msg.spoken})
+            self.view.cut(self.t, self.tick, msg.stream)
             self._echo(f"[speech cut] after {msg.spoken!r}")
         elif isinstance(msg, m.StateMsg):
             self.states, self.roles = dict(msg.states), dict(msg.roles)
@@ -465,8 +486,17 @@ class RobotClient:
         elif isinstance(msg, m.DecisionMsg):
             self.record.decisions[msg.id or str(msg.uid)] = msg.outcome
             self.record.decided_wall[msg.id or str(msg.uid)] = time.perf_counter()
+            self.view.uids[msg.id or str(msg.uid)] = msg.uid
+            self.view.command(self.t, self.tick, "decided", uid=msg.uid, outcome=msg.outcome,
+                              model=msg.model, turn=msg.turn)
             if msg.outcome in UNHEARD_OUTCOMES:  # said, and nothing came of it: the user must know
                 self._echo(f"[not heard] utterance {msg.id or msg.uid}: its model {msg.outcome}")
+        elif isinstance(msg, m.NoticeMsg):
+            self.record.notices.append({"t": t, "level": msg.level, "model": msg.model,
+                                        "text": msg.text})
+            if msg.level == "fault":
+                self.view.faults.append({"t": t, "model": msg.model, "reason": msg.text})
+            self._echo(f"[{msg.level}] {msg.text}")
         elif isinstance(msg, m.ErrorMsg):
             self.record.errors.append({"t": t, "code": msg.code, "message": msg.message})
             log.warning("server error %s: %s", msg.code, msg.message)
@@ -516,6 +546,8 @@ class RobotClient:
                 self._send(m.UtteranceMsg(id=cid, text=text))
                 self.record.sent.append({"t": t, "tick": self.tick, "id": cid, "text": text,
                                          "wall": time.perf_counter()})
+                self.view.inputs.append((self._label_of.get(cid, cid), cid, self.t, self.tick,
+                                         "utterance", text))
             elif kind == "estop":
                 self._halt(0, "e-stop input")  # at once, whatever the network does
                 self.task = None
@@ -524,10 +556,12 @@ class RobotClient:
                                                        detail="estop"))
                 self._send(m.EStopMsg(action="press"))
                 self.record.sent.append({"t": t, "tick": self.tick, "estop": "press"})
+                self.view.inputs.append((payload, "", self.t, self.tick, "estop", ""))
             elif kind == "estop_reset":
                 self.estopped = False  # motion still needs a new task from the server
                 self._send(m.EStopMsg(action="reset"))
                 self.record.sent.append({"t": t, "tick": self.tick, "estop": "reset"})
+                self.view.inputs.append((payload, "", self.t, self.tick, "estop_reset", ""))
 
     def _step(self, obs_every: int) -> None:
         drv = self.driver.step()
@@ -538,6 +572,7 @@ class RobotClient:
                                           index=e.index))
             elif isinstance(e, ev.RetractionDone):
                 items.append(m.ReportItem(type="retraction_done", retraction=e.retraction))
+                self.view.event(self.t, self.tick, "retraction_done", retraction=e.retraction)
             elif isinstance(e, ev.Fault):
                 items.append(m.ReportItem(type="fault", detail=e.reason))
         if drv.moved:
@@ -552,6 +587,7 @@ class RobotClient:
                 if mon.update(self.robot):
                     items.append(m.ReportItem(type="task_success", epoch=epoch))
                     self.record.successes.append({"t": round(self.t, 4), "epoch": epoch})
+                    self.view.successes.setdefault(epoch, self.t)
                     self._monitor = None
             except AttributeError:  # a robot without simulator state: no ground truth
                 self._monitor = None
@@ -560,6 +596,7 @@ class RobotClient:
         render = self.tick % obs_every == 0
         obs = self.robot.observe(render=render and self._camera is None)
         speed = float(max(abs(float(v)) for v in obs.velocity)) if len(obs.velocity) else 0.0
+        self.view.ticks.append((self.tick - 1, self.t, drv.moved, drv.stopped, speed, str(drv.mode)))
         self._send(m.Report(tick=obs.tick, timestamp=time.perf_counter(), mode=str(drv.mode),
                             stopped=drv.stopped, moved=drv.moved, speed=speed,
                             executing=self.driver.buffer is not None, items=items))

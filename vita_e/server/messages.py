@@ -246,6 +246,17 @@ class DecisionMsg(_Msg):
     id: Text = ""
     outcome: Text
     model: ModelName | None = None
+    turn: int | None = None  # the turn whose output it was (its speech carries the same turn)
+
+
+class NoticeMsg(_Msg):
+    """What the core recorded that the robot's user should hear of as it happens: a model
+    reported slow (a warning; the core waits on to its deadline) or a fault."""
+
+    kind: Literal["notice"] = "notice"
+    level: Literal["slow", "fault"]
+    model: ModelName | None = None
+    text: Text
 
 
 class Ack(_Msg):
@@ -261,8 +272,8 @@ class ErrorMsg(_Msg):
 
 
 ServerMessage = Annotated[Metadata | TaskMsg | ChunkMsg | HaltMsg | RetractMsg | CancelMsg
-                          | SpeechMsg | SpeechAudioMsg | SpeechCutMsg | StateMsg | DecisionMsg | Ack | ErrorMsg,
-                          Field(discriminator="kind")]
+                          | SpeechMsg | SpeechAudioMsg | SpeechCutMsg | StateMsg | DecisionMsg | NoticeMsg | Ack
+                          | ErrorMsg, Field(discriminator="kind")]
 
 _CLIENT = TypeAdapter(ClientMessage)
 _SERVER = TypeAdapter(ServerMessage)
@@ -327,5 +338,5 @@ def json_schema() -> dict[str, Any]:
 __all__ = ["parse_client", "parse_server", "to_wire", "json_schema", "PROTOCOL_VERSION",
            "Hello", "ObservationMsg", "Report", "ReportItem", "UtteranceMsg", "EStopMsg",
            "OpenpiRequest", "Metadata", "TaskMsg", "ChunkMsg", "HaltMsg", "RetractMsg",
-           "CancelMsg", "SpeechMsg", "SpeechAudioMsg", "SpeechCutMsg", "StateMsg", "DecisionMsg", "Ack",
+           "CancelMsg", "SpeechMsg", "SpeechAudioMsg", "SpeechCutMsg", "StateMsg", "DecisionMsg", "NoticeMsg", "Ack",
            "ErrorMsg", "CLIENT_KINDS"]

@@ -16,6 +16,7 @@ excess frames is closed (1008). A frame over the size limit closes the connectio
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import contextlib
 import hmac
 import http
@@ -220,6 +221,10 @@ class VitaServer:
         self._connect_buckets: dict[str, TokenBucket] = {}
         self._silent: dict[_Conn, None] = {}  # connections without a valid message yet, oldest first
         self.stats = ServerStats()
+        # large frames decode and validate here, off the event loop: while one does, the loop
+        # still answers every other connection (one thread: a flood of them queues, it does
+        # not multiply threads; the decoder's limits bound each one)
+        self._decoder: concurrent.futures.ThreadPoolExecutor | None = None  # while serving
         self.port: int | None = None
         self._stop: asyncio.Event | None = None
         self._loop: asyncio.AbstractEventLoop | None = None
@@ -252,6 +257,15 @@ class VitaServer:
         image = np.zeros(self.config.image_shape, np.uint8)
         return Observation({c: image for c in self.config.cameras}, np.zeros(dim + 1),
                            np.zeros(dim), 0.0, 0, RobotMode.READY, True)
+
+    OFF_LOOP_BYTES = 64 * 1024  # frames at least this large are decoded on the decoder thread
+
+    async def _parse(self, frame: bytes | str) -> BaseModel:
+        """A frame -> its message; a large one is decoded and validated off the event loop."""
+        if len(frame) < self.OFF_LOOP_BYTES or self._decoder is None:
+            return m.parse_client(decode(frame))
+        return await asyncio.get_running_loop().run_in_executor(
+            self._decoder, lambda: m.parse_client(decode(frame)))
 
     def close_processes(self) -> None:
         with self._processes_lock:
@@ -318,7 +332,7 @@ class VitaServer:
                         break
                     continue
                 try:
-                    msg = m.parse_client(decode(frame))
+                    msg = await self._parse(frame)
                 except ProtocolError as exc:
                     self.stats.bad_frames += 1
                     if await self._bad(conn, exc.code, str(exc)):
@@ -545,6 +559,7 @@ class VitaServer:
     async def serve(self, ready: threading.Event | None = None) -> None:
         self._loop = asyncio.get_running_loop()
         self._stop = asyncio.Event()
+        self._decoder = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="frame-decoder")
         tls = tls_context(self.config.tls_cert, self.config.tls_key)
         async with serve(self._handler, self.config.host, self.config.port, ssl=tls,
                          process_request=self._process_request, compression=None,
@@ -566,6 +581,9 @@ class VitaServer:
             self.session.lost("server shut down")
             self.session.join(3.0)
         self.close_processes()
+        if self._decoder is not None:
+            self._decoder.shutdown(wait=False, cancel_futures=True)
+            self._decoder = None
 
     def shutdown(self) -> None:
         """Thread-safe: stop serving (the robot is told to stop first)."""

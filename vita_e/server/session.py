@@ -11,7 +11,10 @@ trace. A dropped connection ends the session; its trace and record are kept.
 
 from __future__ import annotations
 
+import datetime
+import json
 import logging
+import os
 import queue
 import threading
 import time
@@ -78,6 +81,7 @@ class RobotSession:
         self.ended = threading.Event()
         self.end_reason = ""
         self.error: str | None = None
+        self._started_utc = datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds")
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name=f"session-{number}", daemon=True)
         self._thread.start()
@@ -150,6 +154,7 @@ class RobotSession:
         self.runtime = rt = Runtime(self.models, self.robot, config=self.runtime_config,  # type: ignore[arg-type]
                                     spec=self.spec, trace=trace, link=self.link,
                                     on_command=self._on_command, processes=processes)
+        self._status("running")
         period = rt.period
         self._last_report = time.perf_counter()
         while not self._stop.is_set():
@@ -197,7 +202,11 @@ class RobotSession:
                 self.send(m.SpeechCutMsg(stream=c.stream, spoken=seg.spoken))
         elif isinstance(c, ev.Decided):
             self.send(m.DecisionMsg(uid=c.uid, id=self._ids.get(c.uid, ""), outcome=c.outcome,
-                                    model=c.model))
+                                    model=c.model, turn=c.turn))
+        elif isinstance(c, ev.Slow | ev.FaultRecorded):
+            notice = _notice(c, rt.period)
+            log.warning("session %d: %s", self.number, notice.text)
+            self.send(notice)
 
     def _render_audio(self) -> None:
         from vita_e.runtime.speech import synthesize
@@ -221,7 +230,36 @@ class RobotSession:
             rt.record.successes.setdefault(epoch, rt.now)
         if self.config.out_dir is not None:
             rec = rt.record.write(self.config.out_dir / f"session-{self.number}" / "record.json")
+            self._status("ended")
             log.info("session %d ended (%s); record in %s", self.number, self.end_reason, rec)
+
+    def _status(self, state: str) -> None:
+        """``session.json``: written when the session starts and again when its record is
+        written. A server killed outright (SIGKILL, out of memory) cannot write its record;
+        this file then still says ``running``, and the trace (flushed line by line) holds
+        every step up to the kill."""
+        if self.config.out_dir is None:
+            return
+        folder = self.config.out_dir / f"session-{self.number}"
+        folder.mkdir(parents=True, exist_ok=True)
+        rt = self.runtime
+        status = {"session": self.number, "state": state, "trace": "trace.jsonl",
+                  "record": "record.json" if state == "ended" else None,
+                  "started_utc": self._started_utc, "end_reason": self.end_reason,
+                  "error": self.error, "deadlines": rt.record.deadlines if rt is not None else None}
+        tmp = folder / "session.json.tmp"
+        tmp.write_text(json.dumps(status, indent=1) + "\n", encoding="utf-8")
+        os.replace(tmp, folder / "session.json")
+
+
+def _notice(c: ev.Slow | ev.FaultRecorded, period: float) -> m.NoticeMsg:
+    if isinstance(c, ev.FaultRecorded):
+        who = f"model {c.model}" if c.model is not None else "the robot"
+        return m.NoticeMsg(level="fault", model=c.model, text=f"fault of {who}: {c.reason}"[:2000])
+    owed = "a decision" if c.what == "decision" else "a requested chunk"
+    return m.NoticeMsg(level="slow", model=c.model,
+                       text=f"model {c.model} is slow: {owed} still owed after {c.ticks} ticks "
+                            f"({c.ticks * period * 1000:.0f} ms); waiting on to its deadline")
 
 
 __all__ = ["RobotSession", "SessionConfig"]
