@@ -25,21 +25,33 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+def _env() -> dict[str, str]:
+    return {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+
+
+def _serve(tmp_path: Path, port: int, env: dict[str, str], **output) -> subprocess.Popen:
+    """``vita-e serve`` in a process of its own, its sessions under ``tmp_path / "serve"``."""
+    return subprocess.Popen([sys.executable, "-m", "vita_e", "serve", "--port", str(port),
+                             "--out", str(tmp_path / "serve")], cwd=ROOT, env=env, **output)
+
+
+def _wait_listening(server: subprocess.Popen, port: int) -> None:
+    """Until the server accepts connections (its models load first), or 120 s."""
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
+            return
+        except OSError:
+            assert server.poll() is None, server.stdout.read() if server.stdout else "server exited"
+            time.sleep(0.2)
+
+
 def test_serve_and_client_processes_run_a_scenario(tmp_path):
-    port = _free_port()
-    env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
-    server = subprocess.Popen([sys.executable, "-m", "vita_e", "serve", "--port", str(port),
-                               "--out", str(tmp_path / "serve")], cwd=ROOT, env=env,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    port, env = _free_port(), _env()
+    server = _serve(tmp_path, port, env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
-        deadline = time.time() + 120
-        while time.time() < deadline:
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
-                break
-            except OSError:
-                assert server.poll() is None, server.stdout.read()
-                time.sleep(0.2)
+        _wait_listening(server, port)
         r = subprocess.run([sys.executable, "-m", "vita_e", "client", "--server",
                             f"ws://127.0.0.1:{port}", "--timeline",
                             "spec/scenarios/emergency_stop_during_speech.yaml",
@@ -86,21 +98,11 @@ def test_a_server_killed_outright_leaves_its_session_status_and_a_whole_trace(tm
     """SIGKILL: no handler runs, so no record.json. What is left says what happened:
     session.json still says 'running', and the trace, flushed line by line, ends with a
     whole line."""
-    port = _free_port()
-    env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
-    server = subprocess.Popen([sys.executable, "-m", "vita_e", "serve", "--port", str(port),
-                               "--out", str(tmp_path / "serve")], cwd=ROOT, env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    port, env = _free_port(), _env()
+    server = _serve(tmp_path, port, env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     client = None
     try:
-        deadline = time.time() + 120
-        while time.time() < deadline:
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
-                break
-            except OSError:
-                assert server.poll() is None
-                time.sleep(0.2)
+        _wait_listening(server, port)
         client = subprocess.Popen([sys.executable, "-m", "vita_e", "client", "--server",
                                    f"ws://127.0.0.1:{port}", "--seconds", "60",
                                    "--out", str(tmp_path / "client")],

@@ -155,30 +155,30 @@ def _acted_despite_stop(p: Position) -> bool:
             and c.uid <= p.t.stop_uid)
 
 
+_DEADLINE_REASONS = ("decision deadline", "chunk deadline")  # index 0: a turn's, 1: a chunk request's
+
+
+def _deadline_kind(c: Any) -> int | None:
+    """0 or 1 for a model's deadline fault (decision, chunk; as in ``_DEADLINE_REASONS``), else None."""
+    if not _is(c, ev.FaultRecorded) or c.model is None or c.reason not in _DEADLINE_REASONS:
+        return None
+    return _DEADLINE_REASONS.index(c.reason)
+
+
 def _early_deadline(p: Position) -> bool:
     """A deadline fault before the spec's deadline has passed for what the model owes."""
-    c = p.cmd
-    if not _is(c, ev.FaultRecorded) or c.model is None:
+    kind = _deadline_kind(p.cmd)
+    if kind is None:
         return False
-    turn_ages, request_ages = p.seg.ages_at_start  # the fault's own reaction ends the turn first
-    if c.reason == "decision deadline":
-        return c.model in turn_ages and turn_ages[c.model] < p.timing.decision_deadline_ticks
-    if c.reason == "chunk deadline":
-        return c.model in request_ages and request_ages[c.model] < p.timing.chunk_deadline_ticks
-    return False
+    ages = p.seg.ages_at_start[kind]  # the fault's own reaction ends the turn first
+    deadline = (p.timing.decision_deadline_ticks, p.timing.chunk_deadline_ticks)[kind]
+    return p.cmd.model in ages and ages[p.cmd.model] < deadline
 
 
 def _unwarned_deadline(p: Position) -> bool:
     """A deadline fault for what the core had not warned about as slow first."""
-    c = p.cmd
-    if not _is(c, ev.FaultRecorded) or c.model is None:
-        return False
-    slow_turns, slow_requests = p.seg.slow_at_start  # the fault's own reaction ends the turn first
-    if c.reason == "decision deadline":
-        return c.model not in slow_turns
-    if c.reason == "chunk deadline":
-        return c.model not in slow_requests
-    return False
+    kind = _deadline_kind(p.cmd)
+    return kind is not None and p.cmd.model not in p.seg.slow_at_start[kind]
 
 
 def _early_slow_warning(p: Position) -> bool:
