@@ -10,7 +10,8 @@ run the verification suite against each one.
 
 A mutant is one small fault (a flipped comparison, a dropped statement, a negated guard, an
 off-by-one constant, ...) in one of ``vita_e/fsm/{core,machines,spec,events,atoms,monitors,
-vocabulary}.py``. The modules are read when the command runs, so the mutants follow the code.
+vocabulary,control_language,robot_model}.py``: the core, the language it parses, and the
+monitors with their abstract robot. The modules are read when the command runs, so the mutants follow the code.
 
 Mutant ids carry no line numbers: ``<module>:<qualname>:<operator>:<hash>`` where the hash is
 taken over the operator, the text of the enclosing statement (its header for ``if``/``while``/
@@ -68,7 +69,8 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = "vita_e"
 MODULES: dict[str, str] = {  # short name -> path relative to ROOT
     name: f"vita_e/fsm/{name}.py"
-    for name in ("core", "machines", "spec", "events", "atoms", "monitors", "vocabulary")
+    for name in ("core", "machines", "spec", "events", "atoms", "monitors", "vocabulary",
+                 "control_language", "robot_model")
 }
 EQUIVALENTS_PATH = ROOT / "tools" / "equivalent_impl_mutants.yaml"
 DEFAULT_OUT = "runs/impl_mutants.jsonl"
