@@ -93,6 +93,7 @@ CHEAP_FIRST = (
 SLOW_TESTS = (  # deselected from stage 1; stage 3 (--deep) runs them
     "tests/fsm/test_verify_and_trace.py::test_a_sample_of_mutants_is_killed_or_listed_as_equivalent",
     "tests/fsm/test_verify_and_trace.py::test_every_deep_world_also_holds",
+    "tests/fsm/test_verify_and_trace.py::test_every_deadline_a_deployment_may_set_holds",
 )
 EXCLUDED_TEST_FILES = ("tests/fsm/test_impl_mutants.py",)  # this tool's own tests
 PYTEST_BASE = ("-x", "-q", "-rfE", "-p", "no:cacheprovider")
