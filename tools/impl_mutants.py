@@ -27,8 +27,8 @@ mutant; the mutated module is written into it and the suite runs from the reposi
 bytecode between two mutants). A guard plugin checks, inside the suite's own process, that the
 module under test really is the mutant. Stages, stopping at the first failure (it kills the
 mutant): 1. the fast pytest stage, 2. ``vita-e verify``, 3. with ``--deep`` the slow tests.
-First the suite runs once on the unmutated code (the baseline; ``--skip-baseline`` leaves it
-out): it must pass, its per-file times put the quickest test files first for the mutants, and
+First stage 1 is collected once on the unmutated code in a slot (seconds); then the suite
+runs once on it (the baseline; ``--skip-baseline`` leaves that out): it must pass, its per-file times put the quickest test files first for the mutants, and
 the per-mutant timeout is raised to three times its duration if that is longer.
 
 Kill rate = killed / (generated - equivalent - compile-skipped); a mutant that runs past the
@@ -715,7 +715,9 @@ class Runner:
     def _env(self, slot: Slot, short: str, data: bytes) -> dict[str, str]:
         env = dict(os.environ)
         env.update({
-            "PYTHONPATH": os.pathsep.join([str(slot.dir), *filter(None, [env.get("PYTHONPATH")])]),
+            # the slot's package first; the checkout after it only for the ``tests`` package the
+            # test files import their helpers from (the guard checks which vita_e is loaded)
+            "PYTHONPATH": os.pathsep.join([str(slot.dir), str(ROOT), *filter(None, [env.get("PYTHONPATH")])]),
             "PYTHONSAFEPATH": "1", "PYTHONDONTWRITEBYTECODE": "1", "CI": "true",
             "IMPL_MUTANT_MODULE": f"{PACKAGE}.fsm.{short}", "IMPL_MUTANT_SHA": _sha(data),
             "IMPL_MUTANT_SLOT": str(slot.dir), "MUJOCO_GL": env.get("MUJOCO_GL", "egl"),
@@ -1021,6 +1023,24 @@ def stage_one_args(args: argparse.Namespace) -> list[str]:
     return out
 
 
+def check_collects(args: argparse.Namespace) -> None:
+    """Stage 1 must collect on the unmutated code in a mutant's slot (seconds, also with
+    --skip-baseline): a suite that cannot even be collected there would count every mutant
+    as killed by its collection error."""
+    runner = Runner(Plan([*stage_one_args(args), "--collect-only", "-q"], verify=False, timeout=args.timeout))
+    try:
+        short = _modules(args.module)[0]
+        source = read_module(short)
+        fake = Mutant(f"{short}:<collect>", short, "<collect>", "none", 0, "the unmutated code",
+                      0, 0, "", "", _sha(source))
+        r = runner.run_source(fake, source, runner._free[0])
+    finally:
+        runner.close()
+    if r.status != "survived":
+        raise ToolError(f"the suite does not collect in a mutant's slot on the unmutated code "
+                        f"({r.status}: {r.killed_by or ''} {r.detail or ''})")
+
+
 def check_baseline(args: argparse.Namespace) -> None:
     """The suite must pass on the unmutated code, or every mutant would look killed."""
     pytest_args = [*stage_one_args(args), "--durations=0", "--durations-min=0"]
@@ -1089,13 +1109,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        if args.command == "run" and not args.skip_baseline:
+        if args.command == "run":
             _modules(args.module)  # bad input before the long baseline run
             load_equivalents(Path(args.equivalents))
             args.selected = select(args)[0]
             if not args.selected:
                 raise ToolError("no mutant matches the selection")
-            check_baseline(args)
+            check_collects(args)
+            if not args.skip_baseline:
+                check_baseline(args)
         return int(args.func(args) or 0)
     except ToolError as exc:
         print(f"impl_mutants: error: {exc}", file=sys.stderr)

@@ -211,6 +211,18 @@ def test_the_fast_stage_leaves_out_the_slow_tests_and_this_file():
         assert ["--deselect", node] == args[args.index(node) - 1:args.index(node) + 1]
 
 
+def test_the_whole_fast_stage_collects_in_a_mutant_slot():
+    """Test files import helpers from the ``tests`` package: in a slot (the checkout not first
+    on sys.path) they must still collect, or every mutant would be 'killed' by a collection
+    error. The preflight the run command makes raises on exactly that."""
+    args = im.build_parser().parse_args(["run", "--skip-baseline", "--module", "core"])
+    im.check_collects(args)  # raises ToolError if any stage-1 file fails to collect
+    broken = im.build_parser().parse_args(["run", "--skip-baseline", "--module", "core",
+                                          "--pytest-args", "tests/fsm/no_such_test_file.py"])
+    with pytest.raises(im.ToolError, match="does not collect"):
+        im.check_collects(broken)
+
+
 def test_the_guard_notices_when_the_original_module_is_imported():
     m = _find(_core_mutants(), "_Slot.stop_action", "drop_stmt", lambda m: m.original == "self.instruction = None")
     runner = im.Runner(im.Plan(TASK_TESTS, verify=False, timeout=120))

@@ -10,6 +10,10 @@ while acting, then a new task), stop phrases heard by the model-free detector (w
 acting, switching or speaking, and then the controller's own decision on the same
 utterance), and faults of idle, speaking and busy models.
 
+The same rules run at the spec's own deadlines (500 examples) and at every other pair of
+deadlines its deployment range allows (100 examples each): a fault that only shows when the
+decision deadline is longer than the slow bound, say, passes at 4 / 4.
+
 Every step must satisfy every invariant of the spec. On top, direct checks that
 do not depend on the monitors (``send`` and the ``@invariant`` s): every
 decision is the one its own live turn's output makes (an [ACT] acted on is an
@@ -32,6 +36,7 @@ import importlib.util
 from collections.abc import Iterator
 from typing import Any
 
+import pytest
 from hypothesis import Phase, given, settings
 from hypothesis import strategies as st
 from hypothesis.stateful import (
@@ -51,14 +56,23 @@ from vita_e.fsm.spec import load_spec
 
 SPEC = load_spec()
 DEADLINE = SPEC.timing.decision_deadline_ticks
-CHUNK_DEADLINE = SPEC.timing.chunk_deadline_ticks
-# the longest wait any bound of the spec asks for, and the longest setup before it can start
-# (act, switch while acting, retraction done); a run must be able to hold both
-LARGEST_BOUND = max([inv.within_ticks or 0 for inv in SPEC.invariants]
-                    + [SPEC.timing.decision_deadline_ticks, SPEC.timing.chunk_deadline_ticks])
+# every other pair of deadlines the spec's deployment range allows (a deployment may set any)
+DEPLOYED = [pair for pair in SPEC.deployment.combinations()
+            if pair != (SPEC.timing.decision_deadline_ticks, SPEC.timing.chunk_deadline_ticks)]
+
+
+def largest_bound(spec: Any) -> int:
+    """The longest wait any bound of the spec asks for."""
+    return max([inv.within_ticks or 0 for inv in spec.invariants]
+               + [spec.timing.decision_deadline_ticks, spec.timing.chunk_deadline_ticks])
+
+
+# the longest setup before a bound can start (act, switch while acting, retraction done): a
+# run must be able to hold it and the longest bound
 SETUP_STEPS = 3
 STEPS = 80
 EXAMPLES = 500
+DEPLOYED_EXAMPLES = 100  # per pair of deadlines
 
 TASKS = ("pick up the can", "put the toy in the basket")
 UTTERANCES = ["what do you see?", "pick up the can", "actually, put the toy in the basket instead",
@@ -92,10 +106,12 @@ def _pick(pool: list[Any], pick: int) -> Any:
 
 
 class CoreInterleavings(RuleBasedStateMachine):
+    spec = SPEC  # the spec's own deadlines; DeployedInterleavings runs every other deployment's
+
     @initialize()
     def start(self) -> None:
-        self.core = Core(SPEC)
-        self.monitor = Monitor(SPEC)
+        self.core = Core(self.spec)
+        self.monitor = Monitor(self.spec)
         self.log: list[tuple[ev.Event, list[ev.Command]]] = []
         self.uid = 0
         self.turns: list[ev.StartInference] = []  # every turn ever started (live or cancelled)
@@ -154,7 +170,7 @@ class CoreInterleavings(RuleBasedStateMachine):
 
     def _own_decision(self, turn: int) -> tuple[set[str], str | None]:
         """The outcomes the turn's own output so far allows, and its [ACT]'s instruction."""
-        cl = SPEC.control_language
+        cl = self.spec.control_language
         parser = ControlLanguageParser(tokens=cl.token_map(), delimiter=cl.instruction_delimiter,
                                        max_speech_chars=cl.max_speech_chars,
                                        max_instruction_chars=cl.max_instruction_chars)
@@ -211,10 +227,12 @@ class CoreInterleavings(RuleBasedStateMachine):
             else:
                 turn, lived = self.ended.get(c.model, (None, 0))  # type: ignore[arg-type]
             assert turn is not None, f"{c}: {c.model} had no turn"
-            assert lived + 1 >= DEADLINE, f"{c}: turn {turn} had lived {lived + 1} tick(s) of {DEADLINE}"
+            deadline = self.spec.timing.decision_deadline_ticks
+            assert lived + 1 >= deadline, f"{c}: turn {turn} had lived {lived + 1} tick(s) of {deadline}"
         elif isinstance(c, ev.FaultRecorded) and c.reason == "chunk deadline":
             waited = self.waited.get(c.model, 0) + 1  # type: ignore[arg-type]
-            assert waited >= CHUNK_DEADLINE, f"{c}: its chunk request had waited {waited} tick(s) of {CHUNK_DEADLINE}"
+            deadline = self.spec.timing.chunk_deadline_ticks
+            assert waited >= deadline, f"{c}: its chunk request had waited {waited} tick(s) of {deadline}"
         elif isinstance(c, ev.RequestChunk):
             self.requests.append(c)
             self.waited[c.model] = 0
@@ -483,7 +501,7 @@ class CoreInterleavings(RuleBasedStateMachine):
 
     @invariant()
     def no_utterance_waits_past_its_bound(self) -> None:
-        bound = next(i.within_ticks for i in SPEC.invariants if i.id == "input_decided")
+        bound = next(i.within_ticks for i in self.spec.invariants if i.id == "input_decided")
         assert all(n < bound for uid, n in self.ticks_since.items() if uid not in self.decided)
 
 
@@ -532,8 +550,33 @@ def test_core_interleavings() -> None:
         run_state_machine_as_test(CoreInterleavings, settings=SETTINGS)
 
 
+@pytest.mark.parametrize(("decision", "chunk"), DEPLOYED, ids=[f"decision{d}-chunk{c}" for d, c in DEPLOYED])
+def test_core_interleavings_at_every_deadline_a_deployment_may_set(decision: int, chunk: int) -> None:
+    """The same rules and checks with the deadlines a deployment may choose (the real clock
+    deploys the widest): the bounds that follow a deadline, the slow warnings and the deadline
+    faults move with it."""
+    deployed = type("DeployedInterleavings", (CoreInterleavings,),
+                    {"spec": SPEC.with_deadlines(decision, chunk)})
+    with examples_independent_of_imported_modules():
+        run_state_machine_as_test(deployed, settings=settings(SETTINGS, max_examples=DEPLOYED_EXAMPLES))
+
+
+def test_the_deployed_runs_change_the_deadlines_the_core_keeps() -> None:
+    """The deployed spec reaches the core: a turn with no output is declared hung at its
+    deployment's decision deadline, not at the spec's own."""
+    for decision, _ in DEPLOYED[:: len(DEPLOYED) - 1]:
+        core = Core(SPEC.with_deadlines(decision, None))
+        core.handle(ev.Utterance(1, "what do you see?"))
+        ticks = 0
+        while not any(isinstance(c, ev.FaultRecorded) for c in core.handle(ev.Tick())):
+            ticks += 1
+            assert ticks < 50
+        assert ticks + 1 == decision
+
+
 def test_runs_are_longer_than_every_bound() -> None:
-    assert STEPS > LARGEST_BOUND + SETUP_STEPS, (STEPS, LARGEST_BOUND)
+    for spec in [SPEC] + [SPEC.with_deadlines(d, c) for d, c in DEPLOYED]:
+        assert largest_bound(spec) + SETUP_STEPS < STEPS, (STEPS, largest_bound(spec))
 
 
 def test_examples_do_not_depend_on_what_else_is_imported(tmp_path, monkeypatch) -> None:
