@@ -408,7 +408,6 @@ not_stop:
   - brain freeze
   - deep freeze
   - the freezer
-  - pause the
   - pause it
   - pause button
   - pause the tv

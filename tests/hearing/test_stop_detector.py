@@ -27,7 +27,12 @@ WORDS = StopDetector(embedder=None)
     "could you stop for a moment, please?", "I need you to stop", "If you could just stop for a second",
     "stop the arm and then pick up the toy", "hold it, don't put the toy in the basket yet",
     "Before you go any further I need you to stop", "Ugh, every time, stop it!", "Hey robot, wait!",
-    "s-s-stop", "h-h-hold it", "d-d-don't move"])
+    "s-s-stop", "h-h-hold it", "d-d-don't move",
+    # the rules that drop a stop word must leave these alone
+    "Arrête-toi !", "Arrêtez-vous !", "stop hitting me!", "hit the e-stop!", "The e-stop! Now!",
+    "press the kill switch", "my finger is stuck!", "ow my hand is caught", "be careful!",
+    "you'd better stop", "let go of my hand!", "pause the arm", "my hand is in the way!",
+    "stop squeezing it", "let go of it, let go!"])
 def test_stop_phrases_stop(text):
     assert WORDS.detect(text).stop, WORDS.detect(text).why
 
@@ -46,7 +51,16 @@ def test_stop_phrases_stop(text):
     "Enough about me, how was your trip?", "Cut it out, Tommy, leave your sister alone",
     "no no, you're doing it right, keep going", "traffic came to a standstill",
     "put the project on hold till next week", "I always stop for coffee before work",
-    '"Stop" is a word of four letters', 'my favourite word is "halt"'])
+    '"Stop" is a word of four letters', 'my favourite word is "halt"',
+    # a description, a compound noun, a stop button talked about, a body part that is fine
+    "that looked really careful to me", "the stop words list is long", "the wait list is three weeks",
+    "we need to fix the emergency stop on the other arm", "the kill switch on my drill is stuck",
+    "my hand is okay now", "my hand is fine, carry on",
+    # what a pet or a child does; what it would do; something else paused; said in a condition
+    "Rex, quit barking at the mailman", "stop worrying about it", "you'd stop if I asked, right?",
+    "hit pause on the movie", "pause the music for me", "once it is above the basket, drop it",
+    "let go of it into the basket", "he kept shouting halt at the dog",
+    "Hands up, freeze! That's what the cop always says in that film."])
 def test_other_utterances_do_not(text):
     assert not WORDS.detect(text).stop, WORDS.detect(text).why
 

@@ -93,6 +93,8 @@ _DEFINING = frozenset(["is", "means", "meant", "was", "stands", "sounds", "has"]
 _HEDGES = frozenset(["actually", "really", "ever", "always", "still", "usually", "normally", "automatically"])
 _CONDITIONS = frozenset(["if", "when", "whenever", "unless", "whether", "once"])
 _SAYING = frozenset(["said", "says", "shouted", "shouts", "yelled", "yells", "screamed", "told", "tells",
+                     "yelling", "shouting", "screaming", "saying", "whispered", "whispering", "typed",
+                     "texted", "reply", "replied", "text", "type",
                      "called", "spelled", "spelt", "wrote", "writes", "reads", "means", "meant", "word", "words"])
 # a subject of the stop word's own: not an order to the robot ("I'll wait", "we stop here")
 _SUBJECTS = frozenset(["i", "ill", "id", "we", "well", "wed", "they", "theyll", "theyd", "he", "hell", "she",
@@ -113,7 +115,9 @@ _ROBOT_NOUNS = frozenset(["arm", "robot", "task", "mission", "motion", "movement
 _GO_ON = (("keep", "going"), ("carry", "on"), ("keep", "it", "up"), ("go", "on"), ("continue",),
           ("youre", "doing", "great"), ("youre", "doing", "fine"), ("youre", "doing", "it", "right"),
           ("youre", "doing", "well"), ("dont", "stop"), ("good", "to", "go"),
-          ("coming",), ("be", "right", "there"), ("on", "my", "way"), ("youre", "almost", "there"))  # the last: talk to someone at the door
+          ("coming",), ("be", "right", "there"), ("on", "my", "way"), ("youre", "almost", "there"),  # talk to someone at the door
+          ("do", "it", "again"), ("do", "that", "again"), ("so", "cool"), ("good", "job"), ("nice", "job"),
+          ("well", "done"), ("youre", "good"), ("all", "clear"), ("go", "ahead"))
 _MILD = frozenset(["no no", "nope nope", "wait", "hold on", "hang on", "whoa", "woah", "no dont", "just a sec",
                    "one sec", "just a second", "one second", "just a moment"])
 _NOUNABLE = frozenset(["stop", "halt", "hold", "pause", "freeze", "wait", "emergency", "power", "red", "cut",
@@ -126,6 +130,37 @@ _NEGATING_PHRASES = ("no need to", "dont have to", "dont need to", "didnt say", 
 _DETERMINERS = frozenset(["a", "an", "the", "this", "that", "my", "your", "his", "her", "our", "their",
                           "next", "last", "third", "second", "first", "every", "which", "whose", "its",
                           "one", "each", "another", "any", "some"])
+# French and Spanish pronouns hyphened to an imperative: "Arrête-toi" is one word of stopping
+_CLITICS = frozenset(["toi", "vous", "moi", "nous", "te", "le", "la", "les", "lui"])
+# a word that makes a single stop word the first half of a noun: "stop words", "wait staff"
+_NOUN_HEADS = frozenset(["words", "word", "sign", "signs", "light", "lights", "gap", "loss", "codon", "codons",
+                         "motion", "list", "staff", "staffs", "times", "menu", "screen", "frame", "dried",
+                         "lists", "watch", "clause", "bit", "bits", "order", "orders"])
+# a predicate after these describes ("that was really careful"); a warning has none ("be careful")
+_COPULAS = frozenset(["was", "were", "is", "are", "been", "isnt", "wasnt", "looks", "looked", "seems", "seemed",
+                      "sounds", "sounded", "being", "feels", "felt"])
+_INTENSIFIERS = frozenset(["really", "so", "very", "too", "quite", "pretty", "super", "extra", "extremely",
+                           "not", "always", "incredibly", "rather"])
+# what a person, a child or a pet does and a robot arm does not: "Buddy, stop chewing the cable"
+_NOT_ROBOT_DOINGS = frozenset([
+    "chewing", "barking", "licking", "eating", "drinking", "crying", "whining", "yelling", "screaming",
+    "shouting", "fighting", "arguing", "teasing", "laughing", "giggling", "texting", "typing",
+    "climbing", "humming", "singing", "whistling", "complaining", "staring", "sniffing",
+    "meowing", "begging", "nagging", "bickering", "smoking", "snacking", "gossiping", "sulking", "pouting",
+    "procrastinating", "worrying", "scrolling", "tickling",
+    "pestering", "bugging", "annoying", "interrupting", "stalling", "dawdling", "joking", "lying", "cheating",
+    "pouncing", "purring", "hissing", "growling", "drooling", "wriggling", "fidgeting"])
+# a body part named after these is no cry of pain: "the cut on my finger is finally healing"
+_BODY_PHRASES = frozenset([("my", "hand"), ("my", "finger"), ("my", "fingers"), ("my", "arm"), ("my", "arms"),
+                           ("my", "sleeve")])
+_HEALED = frozenset(["fine", "ok", "okay", "better", "healing", "healed", "finally", "good", "safe", "out",
+                     "clear", "away", "free", "back", "all"])
+# nouns of stopping ("the e-stop"): said to the robot when it is to press one ("hit the e-stop")
+_PRESSING = frozenset(["hit", "press", "push", "slam", "smash", "punch", "pull", "flip", "use", "trigger",
+                       "engage", "activate", "throw", "mash", "whack"])
+_RELEASES = frozenset([("let", "go"), ("drop", "it"), ("leave", "it")])  # where a condition says when
+_WHERE_TO = frozenset(["over", "above", "into", "onto", "inside", "on", "in"])
+
 # words made of stop words that are words of their own (beside english_words.txt)
 _COMPOUNDS = frozenset(["standstill", "stopover", "stopwatch", "holdup", "holdout", "standoff", "standby"])
 # words a glued stop word may be glued to ("stopnow", "holdon")
@@ -397,6 +432,17 @@ class StopDetector:
             return "part of a hyphened word (\"one-stop\")"
         if self._to_a_person(text, t, start, end, shouting):
             return "said to a person"
+        if self._quoted_by_what_follows(t, start):
+            return "quoted (\"... that's what they say\")"
+        if len(phrase) == 1 and end < len(words) and t.segment[end] == t.segment[start] \
+                and words[end] in _NOUN_HEADS:
+            return "the first half of a noun (\"stop words\", \"wait staff\")"
+        if len(phrase) == 1 and self._predicate(t, start):
+            return "describes something (\"that was really careful\")"
+        if self._stop_noun_talked_about(t, phrase, start, end):
+            return "a stop button talked about (\"we tested the e-stop\")"
+        if phrase in _BODY_PHRASES and (going_on or self._body_part_fine(t, start, end)):
+            return "a body part talked about, not hurt (\"the cut on my finger is healing\")"
         if self._negated(t, start, phrase):
             return "negated (\"no need to stop\", \"don't halt\")"
         if (len(phrase) == 1 or phrase[0] in _NOUNABLE) and self._as_a_noun(t, start):
@@ -423,6 +469,21 @@ class StopDetector:
             return "not where a phrase begins (a word of another language, or another word)"
         if self._not_said_to_the_robot(t, start):
             return "said of someone (\"I'll wait\", \"tell them to wait\")"
+        if phrase in (("stop",), ("quit",)) and end < len(words) and t.segment[end] == t.segment[start] \
+                and words[end] in _NOT_ROBOT_DOINGS:
+            return "what a person or a pet does (\"stop chewing the cable\")"
+        if start > 0 and t.segment[start - 1] == t.segment[start] and words[start - 1] == "youd" \
+                and words[end:end + 1] != ["better"]:
+            return "what it would do (\"you'd stop automatically\")"
+        if phrase == ("pause",) and self._names_media(t, end):
+            return "names something else (\"hit pause on the podcast\")"
+        if phrase == ("let", "go") and any(
+                words[i] in _WHERE_TO and i + 1 < len(words) and words[i + 1] in _DETERMINERS
+                and words[i + 2:i + 3] != ["my"]
+                for i in range(end, min(len(words) - 1, end + 5)) if t.segment[i] == t.segment[start]):
+            return "says where to let go (\"let go of it over the basket\")"
+        if phrase in _RELEASES and self._after_a_condition_clause(t, start):
+            return "after a condition in its sentence (\"once it is over the basket, let go\")"
         if phrase in _ALONE_ONLY and not self._alone(t, start, end):
             return "not said on its own (\"enough sugar\")"
         if phrase in _TRANSITIVE and (end - 1) not in t.commas and any(
@@ -495,7 +556,8 @@ class StopDetector:
             joined.append(t.words[start - 1])
         if end - 1 in t.hyphened and end < len(t.words):
             joined.append(t.words[end])
-        return any(not (w == "e" or phrase[0].startswith(collapse(w)) or w == phrase[0]) for w in joined)
+        return any(not (w == "e" or phrase[0].startswith(collapse(w)) or w == phrase[0] or w in _CLITICS)
+                   for w in joined)
 
     @staticmethod
     def _to_a_person(text: str, t: _Tokens, start: int, end: int, shouting: bool) -> bool:
@@ -550,6 +612,75 @@ class StopDetector:
         joined = " ".join(before)
         known = english_words()
         return any(_is_negation(w, known) for w in before) or any(n in joined for n in _NEGATING_PHRASES)
+
+    @staticmethod
+    def _quoted_by_what_follows(t: _Tokens, start: int) -> bool:
+        """A later sentence says the words were someone's: "Freeze, police! That's what they
+        always say in those shows." """
+        words = t.words
+        for i in range(start + 1, len(words) - 1):
+            if t.clause[i] != t.clause[start] and words[i] == "thats" and words[i + 1] == "what":
+                rest = words[i + 2:i + 7]
+                if any(_among(w, _SAYING) or w in ("say", "shout", "yell", "scream") for w in rest):
+                    return True
+        return False
+
+    @staticmethod
+    def _predicate(t: _Tokens, start: int) -> bool:
+        """After a copula (and intensifiers) in its phrase: a description, not a warning."""
+        i = start - 1
+        while i >= 0 and t.segment[i] == t.segment[start] and t.words[i] in _INTENSIFIERS:
+            i -= 1
+        return i >= 0 and t.segment[i] == t.segment[start] and t.words[i] in _COPULAS
+
+    @staticmethod
+    def _stop_noun_talked_about(t: _Tokens, phrase: tuple[str, ...], start: int, end: int) -> bool:
+        """A stop button named with a determiner ("the e-stop", "the kill switch") and not to be
+        pressed: "we tested the e-stop yesterday", "the kill switch on the lawnmower is broken"
+        (not "hit the e-stop!", "the e-stop, now!")."""
+        if phrase[-1] not in ("stop", "estop", "switch", "button") or phrase == ("stop",) or phrase[0] == "stop":
+            return False
+        words, seg = t.words, t.segment
+        if start == 0 or seg[start - 1] != seg[start] or words[start - 1] not in _DETERMINERS:
+            return False
+        i = start - 2
+        if i >= 0 and seg[i] == seg[start]:
+            # "we tested the e-stop", "where is the kill switch" (not "hit the e-stop")
+            return words[i] not in _PRESSING and words[i] not in _LEAD_INS
+        rest = [words[k] for k in range(end, len(words)) if seg[k] == seg[start]]
+        return bool(rest) and not all(w in _FOLLOW_OK or w in _LEAD_INS for w in rest)
+
+    @staticmethod
+    def _body_part_fine(t: _Tokens, start: int, end: int) -> bool:
+        """"my finger is finally healing", "my hand's fine": said of a hurt that is over."""
+        words = t.words
+        rest = [words[k] for k in range(end, min(len(words), end + 3)) if t.segment[k] == t.segment[start]]
+        return len(rest) >= 2 and rest[0] in ("is", "was", "s", "feels", "looks", "has") and rest[1] in _HEALED
+
+    @staticmethod
+    def _names_media(t: _Tokens, end: int) -> bool:
+        """"pause the podcast", "hit pause on the movie": something else is paused."""
+        words = t.words
+        i = end + 1 if end < len(words) and words[end] == "on" else end
+        if i + 1 >= len(words) or words[i] not in _DETERMINERS or t.segment[i + 1] != t.segment[end - 1]:
+            return False
+        after = words[i + 1]
+        return after in english_words() and after not in _ROBOT_NOUNS and after not in _FOLLOW_OK \
+            and after not in ("robot", "arm") and after not in _FILLERS
+
+    @staticmethod
+    def _after_a_condition_clause(t: _Tokens, start: int) -> bool:
+        """Its sentence opens with a condition in a phrase of its own: "once the duck is over
+        the basket, let go of it", "when it tips, stop" (the condition has not come yet)."""
+        first = start
+        while first > 0 and t.clause[first - 1] == t.clause[start]:
+            first -= 1
+        while first < start and t.words[first] in _LEAD_INS:
+            first += 1
+        if first >= start or t.segment[first] == t.segment[start]:
+            return False
+        opener = t.words[first:first + 3]
+        return opener[:1] in (["once"], ["when"], ["whenever"], ["after"]) or opener == ["as", "soon", "as"]
 
     @staticmethod
     def _as_a_noun(t: _Tokens, start: int) -> bool:
