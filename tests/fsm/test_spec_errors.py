@@ -108,3 +108,43 @@ def test_diagram_and_trace_reject_bad_paths(capsys, tmp_path):
     trace.write_text("not json\n")
     code, _, err = _run(capsys, "trace", "check", str(trace))
     assert code == 2 and "not JSON" in err
+
+
+WHOLE_TICK_FIELDS = ("control_hz", "chunk_size", "decision_slow_ticks", "decision_deadline_ticks",
+                     "chunk_slow_ticks", "chunk_deadline_ticks")
+
+
+@pytest.mark.parametrize("field", WHOLE_TICK_FIELDS)
+def test_a_timing_of_zero_is_refused(tmp_path, capsys, field):
+    path = _write(tmp_path, lambda d: d["timing"].__setitem__(field, 0))
+    code, out, err = _run(capsys, "verify", str(path))
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and f"timing.{field}" in err and "0" in err, err
+
+
+def test_the_shortest_timing_the_checks_allow_loads():
+    """One tick to warn and two to declare a model hung (the bounds written as
+    ``chunk_deadline_ticks - 1`` must stay positive): the field limits are no tighter."""
+    from vita_e.fsm.spec import spec_from_data
+
+    data = yaml.safe_load(DEFAULT_SPEC_PATH.read_text())
+    for what in ("decision", "chunk"):
+        data["timing"][f"{what}_slow_ticks"] = 1
+        data["timing"][f"{what}_deadline_ticks"] = 2
+        data["deployment"][f"{what}_deadline_ticks"] = {"min": 2, "max": 2}
+    spec = spec_from_data(data, "<shortest>")
+    assert (spec.timing.decision_slow_ticks, spec.timing.chunk_deadline_ticks) == (1, 2)
+    data["timing"]["decision_deadline_ticks"] = 1
+    data["deployment"]["decision_deadline_ticks"] = {"min": 1, "max": 1}
+    assert spec_from_data(data, "<shortest>").timing.decision_deadline_ticks == 1
+
+
+def test_any_positive_speech_rate_loads_and_zero_does_not(tmp_path, capsys):
+    from vita_e.fsm.spec import spec_from_data
+
+    data = yaml.safe_load(DEFAULT_SPEC_PATH.read_text())
+    data["timing"]["speech_words_per_second"] = 0.8  # a slow, careful voice
+    assert spec_from_data(data, "<slow voice>").timing.speech_words_per_second == 0.8
+    path = _write(tmp_path, lambda d: d["timing"].__setitem__("speech_words_per_second", 0))
+    code, _, err = _run(capsys, "verify", str(path))
+    assert code == 2 and "timing.speech_words_per_second" in err
