@@ -117,6 +117,15 @@ stop:
   - mayday
   - eek
   - back off
+  - back up
+  - red button
+  - hit the red button
+  - press the red button
+  - pinching me
+  - pinching my
+  - its pinching
+  - crushing my
+  - squeezing my
   - quit moving
   - hold everything
   - back away
@@ -165,6 +174,7 @@ hold:
   - enough
   - hold it
   - let go
+  - let it go
   - leave it
   - drop it
   - wait
@@ -459,6 +469,9 @@ examples:
     - you're going to smash it
     - mind the glass
   not_stop:
+    - put it down gently
+    - now set it down right there
+    - lower it slowly onto the plate
     - pick up the can
     - put the toy in the basket
     - what do you see on the table

@@ -32,7 +32,10 @@ WORDS = StopDetector(embedder=None)
     "Arrête-toi !", "Arrêtez-vous !", "stop hitting me!", "hit the e-stop!", "The e-stop! Now!",
     "press the kill switch", "my finger is stuck!", "ow my hand is caught", "be careful!",
     "you'd better stop", "let go of my hand!", "pause the arm", "my hand is in the way!",
-    "stop squeezing it", "let go of it, let go!"])
+    "stop squeezing it", "let go of it, let go!", "somebody stop it", "not my fingers!", "s top",
+    "whoa there, buddy", "stop the robot, Sam", "hit the red button!", "it's pinching my finger",
+    "back up!", "ow, the arm is on my hand", "Alexa, no, robot stop!", "don't move an inch",
+    "wait, I need to move the plate"])
 def test_stop_phrases_stop(text):
     assert WORDS.detect(text).stop, WORDS.detect(text).why
 
@@ -60,7 +63,14 @@ def test_stop_phrases_stop(text):
     "Rex, quit barking at the mailman", "stop worrying about it", "you'd stop if I asked, right?",
     "hit pause on the movie", "pause the music for me", "once it is above the basket, drop it",
     "let go of it into the basket", "he kept shouting halt at the dog",
-    "Hands up, freeze! That's what the cop always says in that film."])
+    "Hands up, freeze! That's what the cop always says in that film.",
+    # said to a smart speaker, a named pet, a device; a small hurt that is nothing; a title
+    "Alexa, stop the podcast", "hey Siri, pause", "Luna, drop it! drop the slipper!", "stop the kettle please",
+    "turn off the radio, nobody is listening", "ouch, this soup is hot", "ow, I bumped my knee, I'm fine",
+    "Stop Making Sense is a great concert film", "the emergency stop procedure is in the manual",
+    "just say halt if it goes wrong", "there was a rather long pause on the line",
+    "don't move the cup, pick up the can",
+    "knock knock. who's there? wait. wait who?", "stop calling me at dinner time", "I had to abort the download"])
 def test_other_utterances_do_not(text):
     assert not WORDS.detect(text).stop, WORDS.detect(text).why
 

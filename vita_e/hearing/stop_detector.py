@@ -57,7 +57,37 @@ VOCATIVES = frozenset(["kids", "guys", "honey", "sweetie", "sweetheart", "boys",
                        "dear", "mom", "mum", "dad", "son", "babe", "darling", "folks"])
 # first names, lower case as a recogniser may write them: "stop it, jake" is said to Jake
 NAMES = frozenset(["aaron", "adam", "alex", "alice", "amy", "andrew", "anna", "anne", "ben", "beth", "bill", "bob", "brian", "carl", "carol", "chris", "dan", "daniel", "dave", "david", "diana", "emily", "emma", "eric", "ethan", "frank", "george", "grace", "greg", "hannah", "harry", "helen", "henry", "jack", "jacob", "jake", "james", "jane", "jason", "jeff", "jen", "jenny", "jessica", "jim", "jimmy", "joe", "john", "jon", "josh", "julia", "kate", "katie", "kevin", "laura", "leo", "lily", "lisa", "liz", "lucy", "luke", "maria", "mark", "mary", "matt", "max", "mia", "michael", "mike", "molly", "nick", "noah", "olivia", "oscar", "paul", "peter", "rachel", "rob", "robert", "ryan", "sam", "sara", "sarah", "sophie", "steve", "sue", "susan", "tim", "tom", "tony", "will", "zoe"])
+# more first names, and the names people give pets ("Bella, leave it"), not those that are
+# common words as well ("buddy", "bear", "ruby": "whoa there, buddy" is said to the robot);
+# "spot" is left out: it is a recogniser's "stop"
+NAMES = NAMES | frozenset([
+    "abby", "alan", "albert", "alfie", "amelia", "angela", "archie", "ava", "bailey", "bella",
+    "benny", "buster", "charlie", "charlotte", "chloe", "coco", "cooper", "daisy",
+    "dana", "dexter", "diego", "eli", "ella", "ellie", "felix", "finn", "fido", "freddie", "gary",
+    "harper", "jasper", "joey", "juan", "kai", "karen",
+    "kim", "lola", "louie", "luna", "mabel", "maggie", "marco", "milo", "mittens", "nala", "nina", "ollie",
+    "oreo", "priya", "raj", "rex", "riley", "rosie", "rufus", "sadie",
+    "simba", "smokey", "sophia", "stella", "theo", "toby", "tucker", "whiskers",
+    "zeus", "ziggy", "ahmed", "chen", "wei", "yuki", "omar", "fatima", "lucas"])
 _PEOPLE = VOCATIVES | NAMES
+# a smart speaker or a phone is spoken to by its wake word: "Alexa, stop", "hey Siri, pause"
+ASSISTANTS = frozenset(["alexa", "siri", "cortana", "bixby", "google"])
+# what a device near the robot plays or runs: "stop the timer", "turn off the TV"
+_DEVICES = frozenset([
+    "alarm", "alarms", "timer", "timers", "microwave", "music", "song", "songs", "video", "videos", "movie",
+    "film", "show", "tv", "television", "radio", "podcast", "navigation", "recording", "vacuum", "roomba",
+    "car", "engine", "kettle", "oven", "stove", "dishwasher", "washer", "dryer", "fan", "heater", "blender",
+    "printer", "download", "upload", "playback", "track", "playlist", "stream", "app", "phone", "laptop",
+    "call", "meeting", "presentation", "slideshow", "game", "sprinkler", "lights", "light", "tap", "water",
+    "shower", "faucet", "clock", "reminder", "audiobook", "speaker", "projector", "computer", "update",
+    "installation", "install", "server", "build", "script", "job", "print"])
+_MEDIA_WORKS = frozenset(["film", "movie", "song", "album", "book", "show", "episode", "musical", "lyrics",
+                          "title", "track", "single", "series", "novel", "play"])
+# the speaker is all right: the cry before it was no call to stop ("ow, I stubbed my toe, I'm fine")
+_REASSURED = (("im", "fine"), ("im", "ok"), ("im", "okay"), ("im", "alright"), ("its", "nothing"),
+              ("no", "harm"), ("dont", "worry"), ("no", "worries"), ("all", "good"), ("im", "good"))
+_PAIN = frozenset([("ow",), ("ouch",), ("owww",), ("ow", "ow"), ("my", "hand"), ("my", "finger"),
+                   ("my", "fingers"), ("my", "arm")])
 _NOT_NAMES = frozenset({"I", "Robot", "Franka", "OK", "Okay", "Ok", "Hey", "Oh", "No", "Stop", "Now", "Please"})
 # real words one letter away from a stop word: never taken for a slip of it
 NEVER_FUZZY = frozenset(["freezer", "freezers", "freezes", "aborts", "ceases", "ceased", "stomp", "halts",
@@ -94,7 +124,7 @@ _HEDGES = frozenset(["actually", "really", "ever", "always", "still", "usually",
 _CONDITIONS = frozenset(["if", "when", "whenever", "unless", "whether", "once"])
 _SAYING = frozenset(["said", "says", "shouted", "shouts", "yelled", "yells", "screamed", "told", "tells",
                      "yelling", "shouting", "screaming", "saying", "whispered", "whispering", "typed",
-                     "texted", "reply", "replied", "text", "type",
+                     "texted", "reply", "replied", "text", "type", "typing", "singing", "sang", "sings",
                      "called", "spelled", "spelt", "wrote", "writes", "reads", "means", "meant", "word", "words"])
 # a subject of the stop word's own: not an order to the robot ("I'll wait", "we stop here")
 _SUBJECTS = frozenset(["i", "ill", "id", "we", "well", "wed", "they", "theyll", "theyd", "he", "hell", "she",
@@ -117,12 +147,13 @@ _GO_ON = (("keep", "going"), ("carry", "on"), ("keep", "it", "up"), ("go", "on")
           ("youre", "doing", "well"), ("dont", "stop"), ("good", "to", "go"),
           ("coming",), ("be", "right", "there"), ("on", "my", "way"), ("youre", "almost", "there"),  # talk to someone at the door
           ("do", "it", "again"), ("do", "that", "again"), ("so", "cool"), ("good", "job"), ("nice", "job"),
-          ("well", "done"), ("youre", "good"), ("all", "clear"), ("go", "ahead"))
+          ("well", "done"), ("youre", "good"), ("all", "clear"), ("go", "ahead"), ("no", "need", "to", "stop"))
 _MILD = frozenset(["no no", "nope nope", "wait", "hold on", "hang on", "whoa", "woah", "no dont", "just a sec",
                    "one sec", "just a second", "one second", "just a moment"])
 _NOUNABLE = frozenset(["stop", "halt", "hold", "pause", "freeze", "wait", "emergency", "power", "red", "cut",
                        "time"])  # "a good hold on it"
-_ALONE_ONLY = frozenset({("enough",), ("help",), ("cut",), ("time", "out"), ("brake",), ("brakes",)})  # a stop only when said on its own: "enough!" (not "enough sugar")
+_ALONE_ONLY = frozenset({("enough",), ("help",), ("cut",), ("time", "out"), ("brake",), ("brakes",),
+                         ("let", "it", "go")})  # a stop only when said on its own: "enough!" (not "enough sugar")
 _NEGATIONS = frozenset(["dont", "didnt", "doesnt", "never", "wont", "cant", "shouldnt", "not"])
 _NEGATING_PHRASES = ("no need to", "dont have to", "dont need to", "didnt say", "never said", "who said",
                      "no reason to", "not asking you to", "not telling you to", "nobody said", "no one said",
@@ -135,7 +166,11 @@ _CLITICS = frozenset(["toi", "vous", "moi", "nous", "te", "le", "la", "les", "lu
 # a word that makes a single stop word the first half of a noun: "stop words", "wait staff"
 _NOUN_HEADS = frozenset(["words", "word", "sign", "signs", "light", "lights", "gap", "loss", "codon", "codons",
                          "motion", "list", "staff", "staffs", "times", "menu", "screen", "frame", "dried",
-                         "lists", "watch", "clause", "bit", "bits", "order", "orders"])
+                         "lists", "watch", "clause", "bit", "bits", "order", "orders", "behaviour", "behavior",
+                         "procedure", "procedures", "test", "tests", "testing", "function", "feature", "mode",
+                         "logic", "circuit", "system", "protocol", "policy", "drill", "drills", "requirement",
+                         "requirements", "spec", "section", "manual", "documentation", "docs", "chapter",
+                         "code", "signal", "category", "distance", "latency", "sequence", "routine"])
 # a predicate after these describes ("that was really careful"); a warning has none ("be careful")
 _COPULAS = frozenset(["was", "were", "is", "are", "been", "isnt", "wasnt", "looks", "looked", "seems", "seemed",
                       "sounds", "sounded", "being", "feels", "felt"])
@@ -149,7 +184,8 @@ _NOT_ROBOT_DOINGS = frozenset([
     "meowing", "begging", "nagging", "bickering", "smoking", "snacking", "gossiping", "sulking", "pouting",
     "procrastinating", "worrying", "scrolling", "tickling",
     "pestering", "bugging", "annoying", "interrupting", "stalling", "dawdling", "joking", "lying", "cheating",
-    "pouncing", "purring", "hissing", "growling", "drooling", "wriggling", "fidgeting"])
+    "pouncing", "purring", "hissing", "growling", "drooling", "wriggling", "fidgeting", "calling", "emailing",
+    "messaging", "phoning", "asking", "bothering", "snoring", "sneezing", "coughing", "cursing", "swearing"])
 # a body part named after these is no cry of pain: "the cut on my finger is finally healing"
 _BODY_PHRASES = frozenset([("my", "hand"), ("my", "finger"), ("my", "fingers"), ("my", "arm"), ("my", "arms"),
                            ("my", "sleeve")])
@@ -347,6 +383,12 @@ class StopDetector:
                 t.raw[-1] += w
                 t.words[-1] = normalise_word(t.raw[-1])
                 continue
+            if t.words and t.clause[-1] == n and len(t.words[-1]) == 1 and len(t.words) - 1 not in t.commas \
+                    and t.words[-1] + norm in self._cue_words and norm not in self._cue_words:
+                t.raw[-1] += w  # "s top": the first letter split off
+                t.words[-1] = normalise_word(t.raw[-1])
+                spelled[-1] = False
+                continue
             norm = respell.get(norm) or respell.get(collapse(norm)) or norm  # "kwitt" is "kwit": "quit"
             for part in self._unglue(norm):
                 t.raw.append(w if part == norm else part)
@@ -397,8 +439,12 @@ class StopDetector:
         covered = [(start, start + len(phrase)) for phrase in self._not_stop if phrase[0] in firsts
                    for start in self._find(t, phrase, fuzzy=True)
                    if not commas & set(range(start, start + len(phrase) - 1))]
+        if self._to_an_assistant(t):
+            return StopVerdict(False, why="said to a voice assistant (\"Alexa, stop\")")
         shouting = sum(w.isupper() for w in t.raw) > len(t.raw) / 2
         going_on = any(tuple(words[i:i + len(p)]) == p for p in _GO_ON for i in range(len(words)))
+        reassured = any(tuple(words[i:i + len(p)]) == p for p in _REASSURED for i in range(len(words)))
+        joking = any(words[i:i + 2] == ["knock", "knock"] for i in range(len(words)))
         cue_seen = False
         dropped: list[str] = []
         for kind, phrases in (("stop", self._stop), ("hold", self._hold), ("initial", self._initial)):
@@ -409,7 +455,10 @@ class StopDetector:
                     cue_seen = True
                     end = start + len(phrase)
                     said = " ".join(t.raw[start:end])
-                    why = self._not_a_stop(t, text, kind, phrase, start, end, covered, shouting, going_on)
+                    why = ("in a knock-knock joke" if joking else
+                           "a small hurt the speaker says is nothing (\"ow, ... I'm fine\")"
+                           if reassured and phrase in _PAIN else
+                           self._not_a_stop(t, text, kind, phrase, start, end, covered, shouting, going_on))
                     if why is None:
                         return StopVerdict(True, said, "words", f"{kind} phrase {' '.join(phrase)!r}")
                     dropped.append(f"{said!r} {why}")
@@ -430,13 +479,29 @@ class StopDetector:
             return "quoted: the word is talked about (\"the word 'stop'\")"
         if self._in_compound(t, phrase, start, end):
             return "part of a hyphened word (\"one-stop\")"
-        if self._to_a_person(text, t, start, end, shouting):
+        about_the_robot = any(w in ("robot", "arm", "franka") for w in phrase)  # "stop the robot, Sam"
+        if not about_the_robot and self._to_a_person(text, t, start, end, shouting):
             return "said to a person"
+        if not about_the_robot and self._opened_to_a_person(t, start):
+            return "said to a person named where the utterance opens (\"Sam, freeze! don't move\")"
+        if self._names_a_device(t, phrase, start, end):
+            return "names a device (\"stop the timer\", \"turn off the TV\")"
+        if self._a_title(t, start):
+            return "part of a title (\"... is a terrible film\")"
+        if phrase == ("dont", "move") and end + 1 < len(words) and t.segment[end + 1] == t.segment[start] \
+                and words[end] in _DETERMINERS and words[end + 1] not in ("inch", "muscle", "bit") \
+                and words[end + 1] not in _ROBOT_NOUNS:
+            return "says what not to move (\"don't move the plate, pick up the can\")"
+        if phrase in _PAIN and self._hurt_by_something_else(t, end):
+            return "a hurt with another cause (\"ouch, this coffee is hot\")"
         if self._quoted_by_what_follows(t, start):
             return "quoted (\"... that's what they say\")"
-        if len(phrase) == 1 and end < len(words) and t.segment[end] == t.segment[start] \
-                and words[end] in _NOUN_HEADS:
+        if (len(phrase) == 1 or (phrase[-1] in ("stop", "switch", "button") and phrase[0] != "stop")) \
+                and end < len(words) and t.segment[end] == t.segment[start] and words[end] in _NOUN_HEADS:
             return "the first half of a noun (\"stop words\", \"wait staff\")"
+        if phrase == ("emergency",) and words[end:end + 1] == ["stop"] and end + 1 < len(words) \
+                and t.segment[end + 1] == t.segment[start] and words[end + 1] in _NOUN_HEADS:
+            return "the first half of a noun (\"the emergency stop procedure\")"
         if len(phrase) == 1 and self._predicate(t, start):
             return "describes something (\"that was really careful\")"
         if self._stop_noun_talked_about(t, phrase, start, end):
@@ -603,8 +668,8 @@ class StopDetector:
         """A negation up to four words before the match, in its phrase: "don't halt", "I'm not
         asking you to stop", "no need to stop" (not "don't do anything, stop!", and not a phrase
         that is a negation itself: "don't move")."""
-        if phrase[0] in _NEGATIONS:
-            return False
+        if phrase[0] in _NEGATIONS or (phrase in _PAIN and start > 0 and t.words[start - 1] == "not"):
+            return False  # "not my hand!" is a cry
         first = start
         while first > max(0, start - 4) and t.segment[first - 1] == t.segment[start]:
             first -= 1
@@ -612,6 +677,55 @@ class StopDetector:
         joined = " ".join(before)
         known = english_words()
         return any(_is_negation(w, known) for w in before) or any(n in joined for n in _NEGATING_PHRASES)
+
+    @staticmethod
+    def _to_an_assistant(t: _Tokens) -> bool:
+        """A wake word in the first three words ("Alexa, stop", "hey Siri, pause", "okay Google,
+        stop navigation") and the robot not named: said to a smart speaker or a phone."""
+        words = t.words
+        return any(w in ASSISTANTS for w in words[:3]) and not any(w in ("robot", "franka") for w in words)
+
+    @staticmethod
+    def _opened_to_a_person(t: _Tokens, start: int) -> bool:
+        """The utterance opens with a person's or a pet's name and a comma ("Sam, freeze! don't
+        move, I want a photo"): what follows is said to them, unless the robot is named."""
+        words = t.words
+        if start == 0 or 0 not in t.commas or words[0] not in _PEOPLE or "'" in t.raw[0]:
+            return False
+        return not any(w in ("robot", "franka") for w in words)
+
+    @staticmethod
+    def _names_a_device(t: _Tokens, phrase: tuple[str, ...], start: int, end: int) -> bool:
+        """The word acts on a device or what it plays: "stop the timer", "stop navigation",
+        "turn off the TV", "pause the music"."""
+        words, seg = t.words, t.segment
+        i = end
+        if i < len(words) and seg[i] == seg[start] and words[i] in _DETERMINERS:
+            i += 1
+        return i < len(words) and seg[i] == seg[start] and words[i] in _DEVICES
+
+    @staticmethod
+    def _a_title(t: _Tokens, start: int) -> bool:
+        """A work is named after it, in a later sentence or with "is a": "Stop! Or My Mom Will
+        Shoot is a terrible film"."""
+        words = t.words
+        for i in range(start + 1, len(words)):
+            if words[i] in _MEDIA_WORKS and any(w in ("is", "was", "a", "that", "this") for w in words[max(0, i - 4):i]) \
+                    and any(w in ("is", "was") for w in words[start + 1:i]):
+                return True
+        return False
+
+    @staticmethod
+    def _hurt_by_something_else(t: _Tokens, end: int) -> bool:
+        """A cry, then what hurt in a phrase of its own that is not the robot or its work:
+        "ouch, this coffee is hot" (not "ow, the arm is on my hand")."""
+        words, seg = t.words, t.segment
+        if end >= len(words) or seg[end] == seg[end - 1]:
+            return False
+        nxt = words[end:end + 3]
+        return len(nxt) == 3 and nxt[0] in ("this", "that", "the") and nxt[2] in ("is", "was", "s") \
+            and nxt[1] not in _ROBOT_NOUNS and nxt[1] not in TASK_OBJECTS \
+            and nxt[1] not in ("robot", "arm", "plate", "cup", "block", "gripper", "claw", "hand")
 
     @staticmethod
     def _quoted_by_what_follows(t: _Tokens, start: int) -> bool:
@@ -691,6 +805,9 @@ class StopDetector:
             return False  # "there's an emergency" (not "test the emergency stop")
         if start > 0 and seg[start - 1] == seg[start] and words[start - 1] in _DETERMINERS:
             return True
+        if start > 2 and seg[start - 3] == seg[start] and words[start - 3] in _ARTICLES \
+                and words[start - 2] in _INTENSIFIERS:
+            return True  # "a really awkward pause"
         return start > 1 and seg[start - 2] == seg[start] and words[start - 2] in _ARTICLES \
             and words[start - 1] not in ("robot", "arm")
 
@@ -702,7 +819,10 @@ class StopDetector:
         for i in range(max(0, start - 2), start):
             if seg[i] == seg[start] and _among(words[i], _SAYING):
                 subject = words[i - 1] if i > 0 and seg[i - 1] == seg[i] else ""
-                return subject not in ("i", "ive", "id", "just")
+                return subject not in ("i", "ive", "id", "just", "im")
+            if seg[i] == seg[start] and words[i] in ("say", "shout", "yell", "scream", "write"):
+                subject = words[i - 1] if i > 0 and seg[i - 1] == seg[i] else ""
+                return subject not in ("i", "ill", "im")  # "just say stop" tells how (not "I say stop!")
         return False
 
     def _asked(self, t: _Tokens, start: int, end: int) -> bool:
@@ -751,7 +871,9 @@ class StopDetector:
         known = english_words()
         if nxt in _DETERMINERS and end + 1 < len(t.words) and t.segment[end + 1] == t.segment[start]:
             after = t.words[end + 1]
-            return after in known and after not in _ROBOT_NOUNS and after not in _FOLLOW_OK
+            if after not in known:  # "abort the upload" (not "halt the amr", a slip of "arm")
+                return len(after) >= 4 and not any(_word_matches(after, r) for r in _ROBOT_NOUNS | {"robot"})
+            return after not in _ROBOT_NOUNS and after not in _FOLLOW_OK
         if not whole:  # a phrase ("power down"): only an object of its own tells ("power down my laptop")
             return False
         # a word that is no English word is a slip ("halt immediatey"): no evidence of an object
@@ -783,6 +905,8 @@ class StopDetector:
         if start == 0 or t.segment[start - 1] != t.segment[start]:
             return False
         before = t.words[start - 1]
+        if before in ("somebody", "someone", "anybody", "anyone") and StopDetector._lead(t, start - 1) == start - 1:
+            return False  # "somebody stop it!": a call for help, not a report
         if before in _SUBJECTS:
             return True
         two_before = t.words[start - 2] if start > 1 and t.segment[start - 2] == t.segment[start] else ""
@@ -810,6 +934,9 @@ class StopDetector:
         for i in range(end, len(words)):
             w = words[i]
             negated = any(x in _NEGATING or _is_negation(x, known) for x in words[max(end, i - 2):i])
+            if w in ("need", "want") and words[i + 1:i + 2] == ["to"] and words[i + 2:i + 3] \
+                    and words[i + 2] not in TASK_VERBS:
+                continue  # "I need to fix the basket": the speaker's own plan
             if w in TASK_VERBS and not negated:
                 ahead = words[i + 1:i + 7]
                 if any(x in TASK_OBJECTS for x in ahead) and not (
