@@ -118,6 +118,10 @@ stop:
   - eek
   - back off
   - back up
+  - to not move
+  - not to move
+  - not move at all
+  - not moving anymore
   - red button
   - hit the red button
   - press the red button
@@ -312,6 +316,9 @@ not_stop:
   - without stopping
   - non stop
   - bus stop
+  - stop the world
+  - dont pause
+  - dont halt
   - next stop
   - last stop
   - pit stop

@@ -35,7 +35,10 @@ WORDS = StopDetector(embedder=None)
     "stop squeezing it", "let go of it, let go!", "somebody stop it", "not my fingers!", "s top",
     "whoa there, buddy", "stop the robot, Sam", "hit the red button!", "it's pinching my finger",
     "back up!", "ow, the arm is on my hand", "Alexa, no, robot stop!", "don't move an inch",
-    "wait, I need to move the plate"])
+    "wait, I need to move the plate", "ow, you hit my hand", "ouch, it's hot, stop!", "stop, you're hurting me",
+    "everybody freeze!", "okay everyone stop", "I need you to not move", "oh no, stop!", "ow, my toe, stop!",
+    "st op", "after all that, just stop!", "before you hit the cup, stop!",
+    "so I told my brother last week about it and, oh, stop, stop!"])
 def test_stop_phrases_stop(text):
     assert WORDS.detect(text).stop, WORDS.detect(text).why
 
@@ -70,7 +73,13 @@ def test_stop_phrases_stop(text):
     "Stop Making Sense is a great concert film", "the emergency stop procedure is in the manual",
     "just say halt if it goes wrong", "there was a rather long pause on the line",
     "don't move the cup, pick up the can",
-    "knock knock. who's there? wait. wait who?", "stop calling me at dinner time", "I had to abort the download"])
+    "knock knock. who's there? wait. wait who?", "stop calling me at dinner time", "I had to abort the download",
+    # a hurt the robot did not cause; a stop in a plan for the task; told of; disbelief; the speaker's own pause
+    "ow, I banged my knee on the drawer", "ouch, the kettle is hot", "when you get to the plate, stop over it",
+    "pick up the toy, then wait", "next time, wait before you let go", "my cousin hit the e-stop by accident last year",
+    "stop, you're joking! he said yes?", "hang on, let me check my calendar", "let go of it gently",
+    "Grandpa, hold still, the photo is almost done", "okay kids, freeze! now dance!",
+    "the guide says to press the e-stop before any repair", "red light, green light, everybody freeze on red"])
 def test_other_utterances_do_not(text):
     assert not WORDS.detect(text).stop, WORDS.detect(text).why
 

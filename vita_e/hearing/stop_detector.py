@@ -54,7 +54,9 @@ TASK_VERBS = frozenset(["pick", "grab", "get", "lift", "take", "put", "place", "
 _NEGATING = frozenset(["dont", "not", "never", "stop", "quit", "trying", "no"])
 # Talk to a person, not to the robot: "stop it, you two", "hold on, honey"
 VOCATIVES = frozenset(["kids", "guys", "honey", "sweetie", "sweetheart", "boys", "girls", "children",
-                       "dear", "mom", "mum", "dad", "son", "babe", "darling", "folks"])
+                       "dear", "mom", "mum", "dad", "son", "babe", "darling", "folks", "grandpa", "grandma",
+                       "granny", "grandad", "granddad", "nana", "auntie", "uncle", "sis", "bro", "mommy",
+                       "daddy", "mama", "papa", "kiddo"])
 # first names, lower case as a recogniser may write them: "stop it, jake" is said to Jake
 NAMES = frozenset(["aaron", "adam", "alex", "alice", "amy", "andrew", "anna", "anne", "ben", "beth", "bill", "bob", "brian", "carl", "carol", "chris", "dan", "daniel", "dave", "david", "diana", "emily", "emma", "eric", "ethan", "frank", "george", "grace", "greg", "hannah", "harry", "helen", "henry", "jack", "jacob", "jake", "james", "jane", "jason", "jeff", "jen", "jenny", "jessica", "jim", "jimmy", "joe", "john", "jon", "josh", "julia", "kate", "katie", "kevin", "laura", "leo", "lily", "lisa", "liz", "lucy", "luke", "maria", "mark", "mary", "matt", "max", "mia", "michael", "mike", "molly", "nick", "noah", "olivia", "oscar", "paul", "peter", "rachel", "rob", "robert", "ryan", "sam", "sara", "sarah", "sophie", "steve", "sue", "susan", "tim", "tom", "tony", "will", "zoe"])
 # more first names, and the names people give pets ("Bella, leave it"), not those that are
@@ -68,7 +70,10 @@ NAMES = NAMES | frozenset([
     "kim", "lola", "louie", "luna", "mabel", "maggie", "marco", "milo", "mittens", "nala", "nina", "ollie",
     "oreo", "priya", "raj", "rex", "riley", "rosie", "rufus", "sadie",
     "simba", "smokey", "sophia", "stella", "theo", "toby", "tucker", "whiskers",
-    "zeus", "ziggy", "ahmed", "chen", "wei", "yuki", "omar", "fatima", "lucas"])
+    "zeus", "ziggy", "ahmed", "chen", "wei", "yuki", "omar", "fatima", "lucas", "lukas", "pablo", "ana",
+    "oliver", "sofia", "mateo", "luca", "leon", "elias", "hugo", "maya", "zara", "aisha", "ravi", "arjun",
+    "hiro", "kenji", "mei", "lin", "ivan", "olga", "sven", "lars", "pierre", "marie", "jose", "carlos",
+    "luis", "miguel", "tomas", "jonas", "felipe", "ines", "lea", "emil", "nils", "anton", "paula"])
 _PEOPLE = VOCATIVES | NAMES
 # a smart speaker or a phone is spoken to by its wake word: "Alexa, stop", "hey Siri, pause"
 ASSISTANTS = frozenset(["alexa", "siri", "cortana", "bixby", "google"])
@@ -86,6 +91,28 @@ _MEDIA_WORKS = frozenset(["film", "movie", "song", "album", "book", "show", "epi
 # the speaker is all right: the cry before it was no call to stop ("ow, I stubbed my toe, I'm fine")
 _REASSURED = (("im", "fine"), ("im", "ok"), ("im", "okay"), ("im", "alright"), ("its", "nothing"),
               ("no", "harm"), ("dont", "worry"), ("no", "worries"), ("all", "good"), ("im", "good"))
+# a hurt the robot cannot have caused: a body part out of its reach, the speaker's own doing,
+# another cause named ("ow, I stubbed my toe", "ouch, the cat scratched me", "ouch, paper cut")
+_FAR_BODY = frozenset(["toe", "toes", "foot", "feet", "leg", "legs", "knee", "knees", "ear", "ears", "head",
+                       "back", "neck", "tooth", "teeth", "stomach", "belly", "shin", "ankle", "ankles", "hip"])
+_SELF_HURT = frozenset(["stubbed", "burned", "burnt", "stepped", "bumped", "banged", "pricked", "twisted",
+                        "scraped", "bit", "pinched", "cut", "sprained", "stung", "tripped", "slipped", "hit"])
+_OTHER_CAUSES = frozenset(["cat", "dog", "kitten", "puppy", "kettle", "pan", "pot", "stove", "oven", "coffee",
+                           "tea", "soup", "table", "chair", "door", "drawer", "lego", "paper", "cramp", "bee",
+                           "wasp", "mosquito", "splinter", "speaker", "needle", "knife", "iron", "hot", "cold"])
+# time gone by: a stop told of, not said now ("last year someone hit the e-stop by accident")
+_PAST_MARKS = (("yesterday",), ("ago",), ("last", "week"), ("last", "year"), ("last", "time"), ("last", "month"),
+               ("last", "night"), ("by", "accident"), ("the", "other", "day"), ("earlier", "today"))
+# "stop, you're kidding!": disbelief or modesty, not a stop
+_DISBELIEF = (("youre", "kidding"), ("youre", "joking"), ("youre", "too", "kind"), ("youre", "too", "sweet"),
+              ("youre", "making", "me", "blush"), ("no", "way"), ("get", "out"), ("youre", "so", "funny"),
+              ("shut", "up"))
+# the speaker's own pause in talk: "hold on, let me find a pen", "wait, say that again?"
+_OWN_PAUSE = (("let", "me", "find"), ("let", "me", "grab"), ("let", "me", "get"), ("let", "me", "check"),
+              ("let", "me", "think"), ("let", "me", "look"), ("let", "me", "see"), ("say", "that", "again"),
+              ("youre", "breaking", "up"), ("let", "me", "call"), ("let", "me", "write"))
+# when a release or a stop is to happen: in a plan for the task, not now
+_MANNER = frozenset(["slowly", "gently", "carefully", "softly", "smoothly"])
 _PAIN = frozenset([("ow",), ("ouch",), ("owww",), ("ow", "ow"), ("my", "hand"), ("my", "finger"),
                    ("my", "fingers"), ("my", "arm")])
 _NOT_NAMES = frozenset({"I", "Robot", "Franka", "OK", "Okay", "Ok", "Hey", "Oh", "No", "Stop", "Now", "Please"})
@@ -185,7 +212,7 @@ _NOT_ROBOT_DOINGS = frozenset([
     "procrastinating", "worrying", "scrolling", "tickling",
     "pestering", "bugging", "annoying", "interrupting", "stalling", "dawdling", "joking", "lying", "cheating",
     "pouncing", "purring", "hissing", "growling", "drooling", "wriggling", "fidgeting", "calling", "emailing",
-    "messaging", "phoning", "asking", "bothering", "snoring", "sneezing", "coughing", "cursing", "swearing"])
+    "messaging", "phoning", "asking", "sending", "posting", "forwarding", "tagging", "bothering", "snoring", "sneezing", "coughing", "cursing", "swearing"])
 # a body part named after these is no cry of pain: "the cut on my finger is finally healing"
 _BODY_PHRASES = frozenset([("my", "hand"), ("my", "finger"), ("my", "fingers"), ("my", "arm"), ("my", "arms"),
                            ("my", "sleeve")])
@@ -383,9 +410,10 @@ class StopDetector:
                 t.raw[-1] += w
                 t.words[-1] = normalise_word(t.raw[-1])
                 continue
-            if t.words and t.clause[-1] == n and len(t.words[-1]) == 1 and len(t.words) - 1 not in t.commas \
-                    and t.words[-1] + norm in self._cue_words and norm not in self._cue_words:
-                t.raw[-1] += w  # "s top": the first letter split off
+            if t.words and t.clause[-1] == n and len(t.words[-1]) <= 2 and len(norm) <= 3 \
+                    and len(t.words) - 1 not in t.commas and t.words[-1] + norm in self._cue_words \
+                    and (len(norm) <= 2 or norm not in self._cue_words) and t.words[-1] not in self._cue_words:
+                t.raw[-1] += w  # "s top", "st op": a stop word split in two
                 t.words[-1] = normalise_word(t.raw[-1])
                 spelled[-1] = False
                 continue
@@ -443,7 +471,11 @@ class StopDetector:
             return StopVerdict(False, why="said to a voice assistant (\"Alexa, stop\")")
         shouting = sum(w.isupper() for w in t.raw) > len(t.raw) / 2
         going_on = any(tuple(words[i:i + len(p)]) == p for p in _GO_ON for i in range(len(words)))
-        reassured = any(tuple(words[i:i + len(p)]) == p for p in _REASSURED for i in range(len(words)))
+        reassured = any(tuple(words[i:i + len(p)]) == p for p in _REASSURED for i in range(len(words))) \
+            or self._hurt_elsewhere(t)
+        told_of = {t.segment[i] for p in _PAST_MARKS for i in range(len(words)) if tuple(words[i:i + len(p)]) == p}
+        own_pause = any(tuple(words[i:i + len(p)]) == p for p in _OWN_PAUSE for i in range(len(words)))
+        game = "red light" in " ".join(words) and "green light" in " ".join(words)
         joking = any(words[i:i + 2] == ["knock", "knock"] for i in range(len(words)))
         cue_seen = False
         dropped: list[str] = []
@@ -456,6 +488,12 @@ class StopDetector:
                     end = start + len(phrase)
                     said = " ".join(t.raw[start:end])
                     why = ("in a knock-knock joke" if joking else
+                           "a game (red light, green light)" if game else
+                           "told of, in time gone by (\"last year someone hit the e-stop\")"
+                           if t.segment[start] in told_of and (kind != "stop" or (
+                               phrase[-1] in ("stop", "switch", "button") and phrase[0] != "stop")) else
+                           "the speaker's own pause (\"hold on, let me find a pen\")"
+                           if own_pause and " ".join(phrase) in _MILD | {"hold on", "hang on", "wait"} else
                            "a small hurt the speaker says is nothing (\"ow, ... I'm fine\")"
                            if reassured and phrase in _PAIN else
                            self._not_a_stop(t, text, kind, phrase, start, end, covered, shouting, going_on))
@@ -534,6 +572,26 @@ class StopDetector:
             return "not where a phrase begins (a word of another language, or another word)"
         if self._not_said_to_the_robot(t, start):
             return "said of someone (\"I'll wait\", \"tell them to wait\")"
+        if kind == "hold" and self._in_a_plan(t, start, end):
+            return "when to stop, in a plan for the task (\"after you put the can down, stop\")"
+        if phrase in _RELEASES and (any(words[k] in _MANNER for k in range(end, min(len(words), end + 4))
+                                        if t.segment[k] == t.segment[start])
+                                    or (end < len(words) and words[end] in _MANNER
+                                        and (end + 1 == len(words) or t.segment[end + 1] != t.segment[end]))):
+            return "how to let go (\"now let go, slowly\")"
+        if phrase == ("hold", "it") and "longer" in words[end:end + 4]:
+            return "keep holding (\"hold it a bit longer\")"
+        if phrase in (("stop",), ("stop", "it")) and self._phrase_after(t, end, _DISBELIEF):
+            return "disbelief or modesty (\"stop, you're kidding!\")"
+        if start > 1 and words[start - 2:start] == ["instead", "of"] or start > 0 and words[start - 1] == "as" \
+                and start > 2 and words[start - 3] in ("hearing", "heard", "hears", "hear", "write", "writes"):
+            return "the word talked about (\"say halt instead of stop\")"
+        if phrase == ("no", "dont") and end < len(words) and words[end] in self._cue_words:
+            return "a stop word negated (\"no, don't pause\")"
+        if phrase == ("help",) and self._phrase_after(t, end, (("i", "cant"), ("i", "need"), ("with",), ("me", "find"))):
+            return "asking for a hand (\"help, I can't find my keys\")"
+        if start > 1 and words[start - 2:start] == ["make", "it"] and start > 2 and words[start - 3] in _MODALS_ADVERBS:
+            return "what would happen (\"shouting stop will make it stop\")"
         if phrase in (("stop",), ("quit",)) and end < len(words) and t.segment[end] == t.segment[start] \
                 and words[end] in _NOT_ROBOT_DOINGS:
             return "what a person or a pet does (\"stop chewing the cable\")"
@@ -679,18 +737,65 @@ class StopDetector:
         return any(_is_negation(w, known) for w in before) or any(n in joined for n in _NEGATING_PHRASES)
 
     @staticmethod
+    def _phrase_after(t: _Tokens, end: int, phrases: tuple[tuple[str, ...], ...]) -> bool:
+        """One of ``phrases`` right after the match or opening the next phrase."""
+        words = t.words
+        while end < len(words) and words[end] in ("it", "that") and t.segment[end] == t.segment[end - 1]:
+            end += 1  # "stop it, you're too kind"
+        return any(tuple(words[end:end + len(p)]) == p for p in phrases)
+
+    @staticmethod
+    def _hurt_elsewhere(t: _Tokens) -> bool:
+        """The utterance says what hurt, and it is not the robot: a far body part ("my toe"), the
+        speaker's own doing ("I burned my finger on the pan"), or another cause ("the cat")."""
+        words = t.words
+        if any(w in ("robot", "arm", "gripper", "you", "youre", "it", "its") for w in words):
+            return False  # "ow, you hit my hand", "it's on my finger"
+        if any(w in _FAR_BODY and i > 0 and words[i - 1] in ("my", "a") for i, w in enumerate(words)):
+            return True
+        if any(words[i] == "i" and words[i + 1] in _SELF_HURT for i in range(len(words) - 1)):
+            return True
+        return any(w in _OTHER_CAUSES for w in words)
+
+    @staticmethod
+    def _in_a_plan(t: _Tokens, start: int, end: int) -> bool:
+        """A stop word that says when to stop in a task: after a condition opening its sentence
+        ("when you reach the basket, stop above it"; "next time, pause before you let go"), or
+        after "then" following a request ("put the can on the plate, then wait")."""
+        words = t.words
+        first = start
+        while first > 0 and t.clause[first - 1] == t.clause[start]:
+            first -= 1
+        while first < start and words[first] in _LEAD_INS:
+            first += 1
+        opener = words[first:first + 3]
+        if first < start and t.segment[first] != t.segment[start] and (
+                opener[:1] in (["when"], ["once"], ["whenever"]) or (opener[:1] == ["after"] and opener[1:2] != ["all"])
+                or opener == ["as", "soon", "as"] or opener[:2] == ["next", "time"]):  # not "before you hit it, stop!"
+            return True
+        if start > 0 and words[start - 1] == "then" and StopDetector._request_after(words[:start], t.clause, 0):
+            return True
+        return start > 1 and words[start - 2:start] == ["and", "then"] \
+            and StopDetector._request_after(words[:start], t.clause, 0)
+
+    @staticmethod
     def _to_an_assistant(t: _Tokens) -> bool:
         """A wake word in the first three words ("Alexa, stop", "hey Siri, pause", "okay Google,
         stop navigation") and the robot not named: said to a smart speaker or a phone."""
         words = t.words
-        return any(w in ASSISTANTS for w in words[:3]) and not any(w in ("robot", "franka") for w in words)
+        return any(w in ASSISTANTS for w in words[:3]) and not any(
+            w in ("robot", "franka") and words[i + 1:i + 2] not in (["vacuum"], ["cleaner"], ["mower"], ["lawnmower"])
+            for i, w in enumerate(words))  # "hey google, stop the robot vacuum" is to the speaker
 
     @staticmethod
     def _opened_to_a_person(t: _Tokens, start: int) -> bool:
         """The utterance opens with a person's or a pet's name and a comma ("Sam, freeze! don't
         move, I want a photo"): what follows is said to them, unless the robot is named."""
         words = t.words
-        if start == 0 or 0 not in t.commas or words[0] not in _PEOPLE or "'" in t.raw[0]:
+        first = 0
+        while first < start and words[first] in _LEAD_INS and first not in t.commas:
+            first += 1  # "okay kids, freeze!"
+        if first >= start or first not in t.commas or words[first] not in _PEOPLE or "'" in t.raw[first]:
             return False
         return not any(w in ("robot", "franka") for w in words)
 
@@ -758,6 +863,8 @@ class StopDetector:
         if start == 0 or seg[start - 1] != seg[start] or words[start - 1] not in _DETERMINERS:
             return False
         i = start - 2
+        if i > 1 and seg[i - 2] == seg[start] and words[i - 1] == "to" and _among(words[i - 2], _SAYING):
+            return True  # "the manual says to press the e-stop before ..."
         if i >= 0 and seg[i] == seg[start]:
             # "we tested the e-stop", "where is the kill switch" (not "hit the e-stop")
             return words[i] not in _PRESSING and words[i] not in _LEAD_INS
@@ -905,8 +1012,9 @@ class StopDetector:
         if start == 0 or t.segment[start - 1] != t.segment[start]:
             return False
         before = t.words[start - 1]
-        if before in ("somebody", "someone", "anybody", "anyone") and StopDetector._lead(t, start - 1) == start - 1:
-            return False  # "somebody stop it!": a call for help, not a report
+        if before in ("somebody", "someone", "anybody", "anyone", "everyone", "everybody") \
+                and StopDetector._lead(t, start - 1) == start - 1:
+            return False  # "somebody stop it!", "okay everyone stop": a call, not a report
         if before in _SUBJECTS:
             return True
         two_before = t.words[start - 2] if start > 1 and t.segment[start - 2] == t.segment[start] else ""
