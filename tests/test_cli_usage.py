@@ -14,3 +14,36 @@ def test_a_bare_vita_e_prints_its_usage_and_every_command() -> None:
                     "client"):
         assert command in r.stdout
     assert "``" not in r.stdout  # plain text, not reStructuredText
+
+
+def _commands(parser, path=("vita-e",)):
+    import argparse
+
+    yield path, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                yield from _commands(sub, (*path, name))
+
+
+def test_every_option_of_every_command_has_help_and_shows_its_default() -> None:
+    from vita_e.cli import build_parser
+
+    unexplained, no_default = [], []
+    for path, parser in _commands(build_parser()):
+        text = " ".join(parser.format_help().split())
+        for action in parser._actions:
+            if action.dest == "help" or action.__class__.__name__ == "_SubParsersAction" \
+                    or action.help == "==SUPPRESS==":  # hidden on purpose (tests' own options)
+                continue
+            name = action.option_strings[0] if action.option_strings else action.dest
+            if not (action.help or "").strip():
+                unexplained.append(f"{' '.join(path)} {name}")
+            default = action.default
+            if default is not None and default is not False and action.nargs != 0 \
+                    and "default" not in (action.help or ""):
+                shown = " ".join(map(str, default)) if isinstance(default, list | tuple) else str(default)
+                if f"(default: {shown})" not in text:
+                    no_default.append(f"{' '.join(path)} {name} ({shown})")
+    assert not unexplained, unexplained
+    assert not no_default, no_default

@@ -15,7 +15,8 @@ def register(sub: Any) -> None:
     p = sub.add_parser("verify", help="explore every reachable state of the spec and check its invariants")
     p.add_argument("spec", nargs="?", default=None, help="spec file (default: the shipped spec/vita_e.yaml)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--mutants", action="store_true", help="generate spec mutants and report which invariant kills each")
+    p.add_argument("--mutants", action="store_true",
+                   help="generate spec mutants and report which invariant kills each")
     p.add_argument("--only", default=None, help="with --mutants: only mutants whose id contains this")
     p.add_argument("--events-per-tick", type=int, default=None,
                    help="environment bound: events between two ticks (default: each world's own)")
@@ -32,17 +33,18 @@ def register(sub: Any) -> None:
     p.set_defaults(func=_verify)
 
     p = sub.add_parser("diagram", help="write Mermaid and Graphviz DOT diagrams of the machines")
-    p.add_argument("spec", nargs="?", default=None)
-    p.add_argument("--format", choices=("mermaid", "dot", "both"), default="both")
+    p.add_argument("spec", nargs="?", default=None, help="spec file (default: the shipped spec)")
+    p.add_argument("--format", choices=("mermaid", "dot", "both"), default="both",
+                   help="which diagram language to write")
     p.add_argument("--out", default=None, help="directory to write vita_e.mmd / vita_e.dot (default: stdout)")
     p.set_defaults(func=_diagram)
 
     p = sub.add_parser("trace", help="work with JSON-lines traces")
     tsub = p.add_subparsers(dest="trace_command", required=True, parser_class=type(p))
     c = tsub.add_parser("check", help="replay a trace against the spec; name the first violated invariant")
-    c.add_argument("file")
-    c.add_argument("--spec", default=None)
-    c.add_argument("--json", action="store_true")
+    c.add_argument("file", help="the JSON-lines trace to check")
+    c.add_argument("--spec", default=None, help="spec file to judge it by (default: the shipped spec)")
+    c.add_argument("--json", action="store_true", help="print one JSON object")
     c.add_argument("--no-conformance", action="store_true",
                    help="only run the monitors (the trace must record views)")
     c.set_defaults(func=_trace_check)

@@ -109,11 +109,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     dsub = p.add_subparsers(dest="data_command", required=True, parser_class=type(p))
     q = dsub.add_parser("controller", help="controller examples from scenes and demonstrations")
     q.add_argument("--demos", default="data/demos", help="demonstration dataset directory")
-    q.add_argument("--out", default="data/controller")
+    q.add_argument("--out", default="data/controller", help="folder to write the dataset to")
     q.add_argument("--scenes", type=int, default=2500, help="rendered scenes (arm at home)")
-    q.add_argument("--examples", type=int, default=60000)
-    q.add_argument("--max-episodes", type=int, default=None)
-    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--examples", type=int, default=60000, help="training examples to generate")
+    q.add_argument("--max-episodes", type=int, default=None,
+                   help="use at most this many demonstration episodes (default: all)")
+    q.add_argument("--seed", type=int, default=0, help="random seed")
     q.add_argument("--reuse-images", action="store_true",
                    help="keep OUT/images.npz, remake only the examples")
     q.add_argument("--hidden-from", default=None, metavar="CKPT",
@@ -124,12 +125,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("train", help="train the controller or the action expert")
     tsub = p.add_subparsers(dest="train_command", required=True, parser_class=type(p))
     q = tsub.add_parser("controller", help="train the controller (vision, then decoder)")
-    q.add_argument("--data", default="data/controller")
+    q.add_argument("--data", default="data/controller", help="dataset folder (from `vita-e data controller`)")
     q.add_argument("--run", default="runs/controller", help="checkpoints + metrics.jsonl")
-    q.add_argument("--out", default="vita_e/policy/checkpoints/controller.pt")
-    q.add_argument("--vision-steps", type=int, default=5000)
+    q.add_argument("--out", default="vita_e/policy/checkpoints/controller.pt", help="checkpoint to write")
+    q.add_argument("--vision-steps", type=int, default=5000, help="steps of the vision pre-training stage")
     q.add_argument("--steps", type=int, default=2000, help="decoder steps")
-    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--seed", type=int, default=0, help="random seed")
     q.add_argument("--resume", action="store_true", help="continue from RUN/last.pt")
     q.add_argument("--init-from", default=None, metavar="CKPT",
                    help="keep CKPT's vision encoder and task embeddings (frozen, so an expert "
@@ -137,19 +138,20 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--finetune", action="store_true",
                    help="with --init-from: continue CKPT's decoder instead of a fresh one")
     q.add_argument("--lr", type=float, default=1e-3, help="peak learning rate (warm-up, cosine)")
-    q.add_argument("--json", action="store_true")
+    q.add_argument("--json", action="store_true", help="print a JSON summary at the end")
     q.set_defaults(func=cmd_train_controller)
     q = tsub.add_parser("expert", help="train the flow-matching action expert")
     q.add_argument("--demos", nargs="+", default=["data/demos"],
                    help="demonstration dataset(s), e.g. data/demos data/demos_dart")
     q.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
-    q.add_argument("--run", default="runs/expert")
-    q.add_argument("--out", default="vita_e/policy/checkpoints/expert.pt")
-    q.add_argument("--steps", type=int, default=7500)
-    q.add_argument("--max-episodes", type=int, default=None)
-    q.add_argument("--seed", type=int, default=0)
-    q.add_argument("--resume", action="store_true")
-    q.add_argument("--json", action="store_true")
+    q.add_argument("--run", default="runs/expert", help="folder for logs and intermediate checkpoints")
+    q.add_argument("--out", default="vita_e/policy/checkpoints/expert.pt", help="checkpoint to write")
+    q.add_argument("--steps", type=int, default=7500, help="training steps")
+    q.add_argument("--max-episodes", type=int, default=None,
+                   help="use at most this many demonstration episodes (default: all)")
+    q.add_argument("--seed", type=int, default=0, help="random seed")
+    q.add_argument("--resume", action="store_true", help="continue from the run folder's last checkpoint")
+    q.add_argument("--json", action="store_true", help="print a JSON summary at the end")
     q.set_defaults(func=cmd_train_expert)
 
     p = sub.add_parser("eval", help="evaluate the controller or the action expert")
@@ -170,11 +172,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "utterance ('pick up the cam'), made with this seed")
     q.set_defaults(func=cmd_eval_controller)
     q = esub.add_parser("expert", help="closed-loop success in MuJoCo beside the scripted expert")
-    q.add_argument("--task", required=True)
-    q.add_argument("--trials", type=int, default=30)
+    q.add_argument("--task", required=True, help="task to evaluate (`vita-e robot tasks` lists them)")
+    q.add_argument("--trials", type=int, default=30, help="closed-loop trials, one seed each")
     q.add_argument("--seed", type=int, default=100000, help="first scene seed (not in training)")
-    q.add_argument("--controller", default=None)
-    q.add_argument("--checkpoint", default=None)
+    q.add_argument("--controller", default=None, help="controller checkpoint (default: the shipped one)")
+    q.add_argument("--checkpoint", default=None, help="expert checkpoint (default: the shipped one)")
     q.add_argument("--video", default=None, help="write the first trial as .gif/.mp4")
     q.add_argument("--execute", type=int, default=12,
                    help="actions executed from each 16-action chunk before the next inference")
@@ -183,7 +185,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "--execute actions of each chunk, then infer again")
     q.add_argument("--noise-scale", type=float, default=1.0,
                    help="scale of the flow's initial noise (1: sample, 0: from the mean)")
-    q.add_argument("--json", action="store_true")
+    q.add_argument("--json", action="store_true", help="print a JSON summary at the end")
     q.set_defaults(func=cmd_eval_expert)
     from vita_e.hearing.evaluate import register_eval
 

@@ -140,21 +140,22 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"scenario YAML files or folders of them; '{SHIPPED}' runs every scenario "
                         "the package ships, and a shipped scenario's name (e.g. 'concurrency') "
                         "runs that one")
-    q.add_argument("--trials", type=int, default=1)
+    q.add_argument("--trials", type=int, default=1, help="trials of each file, seeds 0..N-1")
     q.add_argument("--seed", type=int, default=0, help="first trial seed")
-    q.add_argument("--clock", choices=("sim", "real"), default="sim")
+    q.add_argument("--clock", choices=("sim", "real"), default="sim",
+                   help="simulated clock (deterministic, faster than real time) or the wall clock at 20 Hz")
     add_workers_option(q)
     add_deadline_options(q)
     add_stop_options(q)
     q.add_argument("--mode", choices=MODES, default="dual",
                    help="dual (ours) or a baseline: sequential, chunk_halt")
-    q.add_argument("--out", default="runs/scenarios")
+    q.add_argument("--out", default="runs/scenarios", help="folder for records, traces and pictures")
     q.add_argument("--video", action="store_true", help="write camera.mp4 per trial")
     q.add_argument("--audio", action="store_true", help="render speech.wav with espeak-ng")
     q.add_argument("--no-picture", action="store_true", help="skip the timeline PNG")
     q.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     q.add_argument("--expert", default=None, help="action expert checkpoint (default: shipped)")
-    q.add_argument("--json", action="store_true")
+    q.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
     q.set_defaults(func=cmd_scenario_run)
 
     from vita_e.scenario.demo import register_demo

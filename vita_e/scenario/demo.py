@@ -96,7 +96,8 @@ def register_demo(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser("demo", help="one narrated session: question, action, switch, stop, [END]")
     p.add_argument("--out", default="runs/demo", help="where the video, picture and trace go")
-    p.add_argument("--clock", choices=("sim", "real"), default="sim")
+    p.add_argument("--clock", choices=("sim", "real"), default="sim",
+                   help="simulated clock (deterministic) or the wall clock at 20 Hz")
     add_workers_option(p)
     add_deadline_options(p)
     add_stop_options(p)
@@ -104,9 +105,9 @@ def register_demo(sub: argparse._SubParsersAction) -> None:
     # is another table layout; the learned expert does not finish every one of them: with
     # the shipped models seeds 1 and 3 complete every step, 2 and 5 miss the final pick-up
     # from the pose the stop left the arm in - docs/runtime.md)
-    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--seed", type=int, default=1, help="scene seed")
     p.add_argument("--scenario", default=str(DEMO_FILE), help=argparse.SUPPRESS)
-    p.add_argument("--no-video", action="store_true")
+    p.add_argument("--no-video", action="store_true", help="do not write camera.mp4 (faster)")
     p.add_argument("--audio", action="store_true", help="also render speech.wav (espeak-ng)")
     p.set_defaults(func=cmd_demo)
 

@@ -244,7 +244,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("serve", help="host the dual-model runtime for a robot client "
                        "(websocket + msgpack; also an openpi policy endpoint)")
     p.add_argument("--host", default="127.0.0.1", help="bind address (default: loopback only)")
-    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--port", type=int, default=8000, help="TCP port to listen on")
     p.add_argument("--api-key", default=None,
                    help="require 'Authorization: Api-Key KEY' (visible in ps: prefer "
                         "--api-key-file or VITA_E_API_KEY)")
@@ -262,11 +262,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--controller", default=None, help="controller checkpoint (default: shipped)")
     p.add_argument("--expert", default=None, help="expert checkpoint (default: shipped)")
     p.add_argument("--spec", default=None, help="interaction spec YAML (default: shipped)")
-    p.add_argument("--max-message-bytes", type=int, default=4 * 2**20)
+    p.add_argument("--max-message-bytes", type=int, default=4 * 2**20,
+                   help="largest websocket message accepted, in bytes")
     p.add_argument("--rate-limit", type=int, default=200, help="frames/s per connection")
     p.add_argument("--observation-hz", type=int, default=20,
                    help="rate the robot client streams observations at")
-    p.add_argument("--watchdog-ticks", type=int, default=5)
+    p.add_argument("--watchdog-ticks", type=int, default=5,
+                   help="ticks without a robot observation before the robot is stopped")
     p.add_argument("--audio", action="store_true", help="render speech with espeak-ng")
     p.add_argument("--out", default="runs/serve", help="session traces and records")
     add_deadline_options(p)
@@ -278,8 +280,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=cmd_serve)
 
     c = sub.add_parser("client", help="a 20 Hz robot client for a VITA-E server")
-    c.add_argument("--robot", default="mujoco")
-    c.add_argument("--server", default="ws://127.0.0.1:8000")
+    c.add_argument("--robot", default="mujoco", help="the robot driver (mujoco: the simulated Franka arm)")
+    c.add_argument("--server", default="ws://127.0.0.1:8000", help="websocket address of `vita-e serve`")
     c.add_argument("--api-key", default=None,
                    help="the server's API key (visible in ps: prefer --api-key-file or "
                         "VITA_E_API_KEY)")
@@ -292,7 +294,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "(default: the three-object scene, utterances from stdin)")
     c.add_argument("--seed", type=int, default=0, help="scene seed (added to a scenario's)")
     c.add_argument("--seconds", type=float, default=None, help="stop after this long")
-    c.add_argument("--out", default="runs/client")
+    c.add_argument("--out", default="runs/client", help="folder for client_record.json")
     c.set_defaults(func=cmd_client)
 
     pr = sub.add_parser("protocol", help="the wire protocol")
