@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -110,3 +111,18 @@ def test_very_long_output_is_capped():
 def test_bracket_that_is_not_a_token_is_text():
     assert parse("[RES] 3 [apples] left").speech == "3 [apples] left"
     assert parse("[RES] a [b").speech == "a [b"
+
+
+@pytest.mark.parametrize(("char", "category"), [
+    ("\x07", "Cc"), ("\u200b", "Cf"), ("\ud800", "Cs"), ("\ue000", "Co"), ("\u0378", "Cn"),
+])
+def test_clean_text_drops_every_kind_of_invisible_character(char, category):
+    """A model's output may carry control, format, surrogate, private-use or unassigned code
+    points; none reaches speech or an instruction (a tab or a newline becomes a space)."""
+    import unicodedata
+
+    from vita_e.fsm.control_language import clean_text
+
+    assert unicodedata.category(char) == category
+    assert clean_text(f"pick{char}up the can") == "pickup the can"
+    assert clean_text("pick\tup\nthe\r\ncan") == "pick up the can"
