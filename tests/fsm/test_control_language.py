@@ -142,3 +142,13 @@ def test_the_raw_length_cap_keeps_a_text_exactly_at_it_whole(section):
     assert parsed(38) == ("a b", ())
     text, flags = parsed(39)
     assert text == "a" and "truncated" in flags
+
+
+@pytest.mark.parametrize("chunk", [12345, 4.5, b"[RES] hi", ["[RES]"], None])
+def test_a_chunk_that_is_not_text_is_read_as_text_never_raised_on(chunk):
+    """A worker or a wire may hand the core anything; the parser is total."""
+    parser = ControlLanguageParser()
+    parser.feed(chunk)  # type: ignore[arg-type]
+    out = [i for i in parser.finish() if type(i).__name__ == "OutputFinished"][0].output
+    expected = "respond" if chunk is not None and "[RES]" in str(chunk) else "malformed"
+    assert out.decision == expected
