@@ -399,9 +399,18 @@ def _() -> tuple[Trace, Trace]:
 
 
 @case("no_spurious_fault", also=("slow_before_hung",))  # owed nothing: so never warned either
-def _() -> tuple[Trace, Trace]:
+def _() -> list[tuple[Trace, Trace]]:
     t = answered().trace
-    return t, with_tick(t, ev.FaultRecorded("II", "decision deadline"))  # II owed no decision
+    idle = with_tick(t, ev.FaultRecorded("II", "decision deadline"))  # II owed no decision
+    # a [HALT] ends every chunk request, even one its loop's cancel leaves out: a chunk
+    # deadline after it is spurious
+    run = halted()
+    run.tick(2)
+    h = run.trace
+    loop = run.last(ev.StartActionLoop)
+    after_halt = with_tick(without(h, last_step_with(h, ev.Halt), ev.CancelActionLoop),
+                           ev.FaultRecorded(loop.model, "chunk deadline"))
+    return [(t, idle), (h, after_halt)]
 
 
 @case("well_formed")
