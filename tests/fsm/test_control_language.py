@@ -152,3 +152,17 @@ def test_a_chunk_that_is_not_text_is_read_as_text_never_raised_on(chunk):
     out = [i for i in parser.finish() if type(i).__name__ == "OutputFinished"][0].output
     expected = "respond" if chunk is not None and "[RES]" in str(chunk) else "malformed"
     assert out.decision == expected
+
+
+def test_text_before_the_first_token_is_flagged_however_long_and_however_streamed():
+    """Leading text is only flagged, never kept: a long run of blanks streamed in pieces, then a
+    word, then the token, still flags it; blanks alone do not."""
+    def flags(pieces: list[str]) -> tuple[str, ...]:
+        parser = ControlLanguageParser(max_speech_chars=10)
+        for piece in pieces:
+            parser.feed(piece)
+        return [i for i in parser.finish() if type(i).__name__ == "OutputFinished"][0].output.flags
+
+    blanks = [" " * 7] * 20  # far past any cap on the speech
+    assert "leading_text" in flags([*blanks, "um", "[RES] hi"])
+    assert "leading_text" not in flags([*blanks, "[RES] hi"])

@@ -115,7 +115,7 @@ class ControlLanguageParser:
     _instruction: list[str] | None = None
     _flags: list[str] = field(default_factory=list)
     _lengths: list[int] = field(default_factory=lambda: [0, 0])
-    _pre_text: list[str] = field(default_factory=list)
+    _leading_text: bool = False  # text seen before the first token (it is never kept: only flagged)
     _finished: bool = False
 
     @property
@@ -129,7 +129,7 @@ class ControlLanguageParser:
     @property
     def pristine(self) -> bool:
         """Nothing fed yet (so an equivalent parser can be made afresh)."""
-        return not self._finished and not self._buffer and self._decision is None and not self._pre_text
+        return not self._finished and not self._buffer and self._decision is None and not self._leading_text
 
     def feed(self, chunk: str) -> list[ParseEvent]:
         """Consume one chunk of model output (any size, possibly mid-token)."""
@@ -202,9 +202,9 @@ class ControlLanguageParser:
 
     def _token(self, token: str) -> Iterator[ParseEvent]:
         if self._decision is None:
-            if self._pre_text and clean_text("".join(self._pre_text)):
+            if self._leading_text:
                 self._flag("leading_text")
-            self._pre_text.clear()
+            self._leading_text = False
             decision = self.tokens.get(token, "malformed") if token in self.tokens else "malformed"
             if token not in self.tokens:
                 self._flag("unknown_token")
@@ -232,8 +232,8 @@ class ControlLanguageParser:
 
     def _text_piece(self, text: str) -> None:
         if self._decision is None:
-            if sum(map(len, self._pre_text)) < 4 * self.max_speech_chars:
-                self._pre_text.append(text)
+            # only whether there was any: however long the text before a token, nothing is kept
+            self._leading_text = self._leading_text or bool(clean_text(text))
             return
         index = 0 if self._section == "speech" else 1
         cap = 4 * (self.max_speech_chars if index == 0 else self.max_instruction_chars)
