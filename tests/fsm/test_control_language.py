@@ -132,15 +132,17 @@ def test_clean_text_drops_every_kind_of_invisible_character(char, category):
 def test_the_raw_length_cap_keeps_a_text_exactly_at_it_whole(section):
     """Raw text is kept up to four times the cap (whitespace and junk are cleaned later): a
     piece that reaches the raw cap exactly is whole, one more character truncates it."""
+    cap = 10 if section == "speech" else 6  # each section has a cap of its own
+
     def parsed(spaces: int):
-        parser = ControlLanguageParser(max_speech_chars=10, max_instruction_chars=10)
-        body = "a" + " " * spaces + "b"  # 4 x 10 raw characters when spaces == 38
+        parser = ControlLanguageParser(max_speech_chars=10, max_instruction_chars=6)
+        body = "a" + " " * spaces + "b"  # 4 x cap raw characters when spaces == 4 * cap - 2
         text = f"[RES]{body}" if section == "speech" else f"[ACT]ok[INST]{body}"
         out = [i for i in parser.feed(text) + parser.finish() if type(i).__name__ == "OutputFinished"][0].output
         return (out.speech if section == "speech" else out.instruction), out.flags
 
-    assert parsed(38) == ("a b", ())
-    text, flags = parsed(39)
+    assert parsed(4 * cap - 2) == ("a b", ())
+    text, flags = parsed(4 * cap - 1)
     assert text == "a" and "truncated" in flags
 
 
