@@ -168,3 +168,12 @@ def test_text_before_the_first_token_is_flagged_however_long_and_however_streame
     blanks = [" " * 7] * 20  # far past any cap on the speech
     assert "leading_text" in flags([*blanks, "um", "[RES] hi"])
     assert "leading_text" not in flags([*blanks, "[RES] hi"])
+
+
+def test_a_finished_parser_stays_finished():
+    """Output after the end of its stream means nothing: nothing more comes out of the parser."""
+    parser = ControlLanguageParser()
+    parser.feed("[RES] hello")
+    assert parser.finish() and parser.finished
+    assert parser.feed("[ACT] ok [INST] pick up the can") == []
+    assert parser.finish() == []
