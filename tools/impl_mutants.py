@@ -11,7 +11,8 @@ run the verification suite against each one.
 A mutant is one small fault (a flipped comparison, a dropped statement, a negated guard, an
 off-by-one constant, ...) in one of ``vita_e/fsm/{core,machines,spec,events,atoms,monitors,
 vocabulary,control_language,robot_model}.py``: the core, the language it parses, and the
-monitors with their abstract robot. The modules are read when the command runs, so the mutants follow the code.
+monitors with their abstract robot. The modules are read when the command runs, so the mutants
+follow the code.
 
 Mutant ids carry no line numbers: ``<module>:<qualname>:<operator>:<hash>`` where the hash is
 taken over the operator, the text of the enclosing statement (its header for ``if``/``while``/
@@ -28,8 +29,9 @@ bytecode between two mutants). A guard plugin checks, inside the suite's own pro
 module under test really is the mutant. Stages, stopping at the first failure (it kills the
 mutant): 1. the fast pytest stage, 2. ``vita-e verify``, 3. with ``--deep`` the slow tests.
 First stage 1 is collected once on the unmutated code in a slot (seconds); then the suite
-runs once on it (the baseline; ``--skip-baseline`` leaves that out): it must pass, its per-file times put the quickest test files first for the mutants, and
-the per-mutant timeout is raised to three times its duration if that is longer.
+runs once on it (the baseline; ``--skip-baseline`` leaves that out): it must pass, its
+per-file times put the quickest test files first for the mutants, and the per-mutant timeout
+is raised to three times its duration if that is longer.
 
 Kill rate = killed / (generated - equivalent - compile-skipped); a mutant that runs past the
 timeout counts as killed (reported separately as TIMEOUT). Exit 1 if any survivor is not listed
@@ -1023,19 +1025,26 @@ def stage_one_args(args: argparse.Namespace) -> list[str]:
     return out
 
 
+def _run_unmutated(args: argparse.Namespace, plan: Plan, what: str) -> tuple[Result, dict[str, str]]:
+    """Run ``plan`` in a mutant's slot on the unmutated code of the first selected module: the
+    result ("survived" when every stage passed) and each stage's output."""
+    runner = Runner(plan)
+    try:
+        short = _modules(args.module)[0]
+        source = read_module(short)
+        fake = Mutant(f"{short}:<{what}>", short, f"<{what}>", "none", 0, "the unmutated code",
+                      0, 0, "", "", _sha(source))
+        return runner.run_source(fake, source, runner._free[0]), runner.last_output
+    finally:
+        runner.close()
+
+
 def check_collects(args: argparse.Namespace) -> None:
     """Stage 1 must collect on the unmutated code in a mutant's slot (seconds, also with
     --skip-baseline): a suite that cannot even be collected there would count every mutant
     as killed by its collection error."""
-    runner = Runner(Plan([*stage_one_args(args), "--collect-only", "-q"], verify=False, timeout=args.timeout))
-    try:
-        short = _modules(args.module)[0]
-        source = read_module(short)
-        fake = Mutant(f"{short}:<collect>", short, "<collect>", "none", 0, "the unmutated code",
-                      0, 0, "", "", _sha(source))
-        r = runner.run_source(fake, source, runner._free[0])
-    finally:
-        runner.close()
+    plan = Plan([*stage_one_args(args), "--collect-only", "-q"], verify=False, timeout=args.timeout)
+    r, _ = _run_unmutated(args, plan, "collect")
     if r.status != "survived":
         raise ToolError(f"the suite does not collect in a mutant's slot on the unmutated code "
                         f"({r.status}: {r.killed_by or ''} {r.detail or ''})")
@@ -1044,22 +1053,15 @@ def check_collects(args: argparse.Namespace) -> None:
 def check_baseline(args: argparse.Namespace) -> None:
     """The suite must pass on the unmutated code, or every mutant would look killed."""
     pytest_args = [*stage_one_args(args), "--durations=0", "--durations-min=0"]
-    runner = Runner(Plan(pytest_args, verify=not args.no_verify, deep=args.deep, timeout=args.timeout))
-    try:
-        short = _modules(args.module)[0]
-        source = read_module(short)
-        fake = Mutant(f"{short}:<baseline>", short, "<baseline>", "none", 0, "the unmutated code",
-                      0, 0, "", "", _sha(source))
-        print("# baseline: running the suite on the unmutated code ...", flush=True)
-        r = runner.run_source(fake, source, runner._free[0])
-    finally:
-        runner.close()
+    print("# baseline: running the suite on the unmutated code ...", flush=True)
+    r, output = _run_unmutated(args, Plan(pytest_args, verify=not args.no_verify, deep=args.deep,
+                                          timeout=args.timeout), "baseline")
     if r.status != "survived":
         raise ToolError(f"the suite fails on the unmutated code ({r.status}: {r.killed_by or ''} "
                         f"{r.detail or ''}); fix that first or pass --skip-baseline")
     print(f"# baseline: the suite passes on the unmutated code in {r.seconds:.1f}s", flush=True)
     if args.pytest_args is None:  # the quickest files first: a killed mutant dies sooner
-        args.file_seconds = file_seconds(runner.last_output.get("pytest", ""))
+        args.file_seconds = file_seconds(output.get("pytest", ""))
     if r.seconds * TIMEOUT_OVER_BASELINE > args.timeout:
         args.timeout = round(r.seconds * TIMEOUT_OVER_BASELINE)
         print(f"# per-mutant timeout raised to {args.timeout:.0f}s ({TIMEOUT_OVER_BASELINE}x the baseline): "
