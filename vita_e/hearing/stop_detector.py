@@ -336,6 +336,24 @@ class _Tokens:
     asked: set[int]  # the sentences that end with a question mark
 
 
+@dataclass(frozen=True, slots=True)
+class _Utterance:
+    """What the whole utterance says, beside any one stop word in it."""
+
+    shouting: bool  # mostly capitals
+    going_on: bool  # "keep going", "don't stop"
+    reassured: bool  # a hurt the speaker calls nothing, or the robot did not cause
+    told_of: frozenset[int]  # the phrases that tell of time gone by ("last year ...")
+    own_pause: bool  # "let me find a pen", "say that again?"
+    game: bool  # red light, green light
+    joking: bool  # knock knock
+
+
+def _occurrences(words: list[str], phrases: Sequence[tuple[str, ...]]) -> list[int]:
+    """Where any of ``phrases`` starts in ``words``."""
+    return [i for p in phrases for i in range(len(words)) if tuple(words[i:i + len(p)]) == p]
+
+
 class StopDetector:
     """Words first, then meaning; see the module docstring. ``embedder=None`` uses words only."""
 
@@ -469,14 +487,14 @@ class StopDetector:
                    if not commas & set(range(start, start + len(phrase) - 1))]
         if self._to_an_assistant(t):
             return StopVerdict(False, why="said to a voice assistant (\"Alexa, stop\")")
-        shouting = sum(w.isupper() for w in t.raw) > len(t.raw) / 2
-        going_on = any(tuple(words[i:i + len(p)]) == p for p in _GO_ON for i in range(len(words)))
-        reassured = any(tuple(words[i:i + len(p)]) == p for p in _REASSURED for i in range(len(words))) \
-            or self._hurt_elsewhere(t)
-        told_of = {t.segment[i] for p in _PAST_MARKS for i in range(len(words)) if tuple(words[i:i + len(p)]) == p}
-        own_pause = any(tuple(words[i:i + len(p)]) == p for p in _OWN_PAUSE for i in range(len(words)))
-        game = "red light" in " ".join(words) and "green light" in " ".join(words)
-        joking = any(words[i:i + 2] == ["knock", "knock"] for i in range(len(words)))
+        whole = _Utterance(
+            shouting=sum(w.isupper() for w in t.raw) > len(t.raw) / 2,
+            going_on=bool(_occurrences(words, _GO_ON)),
+            reassured=bool(_occurrences(words, _REASSURED)) or self._hurt_elsewhere(t),
+            told_of=frozenset(t.segment[i] for i in _occurrences(words, _PAST_MARKS)),
+            own_pause=bool(_occurrences(words, _OWN_PAUSE)),
+            game=bool(_occurrences(words, (("red", "light"),))) and bool(_occurrences(words, (("green", "light"),))),
+            joking=bool(_occurrences(words, (("knock", "knock"),))))
         cue_seen = False
         dropped: list[str] = []
         for kind, phrases in (("stop", self._stop), ("hold", self._hold), ("initial", self._initial)):
@@ -487,16 +505,7 @@ class StopDetector:
                     cue_seen = True
                     end = start + len(phrase)
                     said = " ".join(t.raw[start:end])
-                    why = ("in a knock-knock joke" if joking else
-                           "a game (red light, green light)" if game else
-                           "told of, in time gone by (\"last year someone hit the e-stop\")"
-                           if t.segment[start] in told_of and (kind != "stop" or (
-                               phrase[-1] in ("stop", "switch", "button") and phrase[0] != "stop")) else
-                           "the speaker's own pause (\"hold on, let me find a pen\")"
-                           if own_pause and " ".join(phrase) in _MILD | {"hold on", "hang on", "wait"} else
-                           "a small hurt the speaker says is nothing (\"ow, ... I'm fine\")"
-                           if reassured and phrase in _PAIN else
-                           self._not_a_stop(t, text, kind, phrase, start, end, covered, shouting, going_on))
+                    why = self._not_a_stop(t, text, kind, phrase, start, end, covered, whole)
                     if why is None:
                         return StopVerdict(True, said, "words", f"{kind} phrase {' '.join(phrase)!r}")
                     dropped.append(f"{said!r} {why}")
@@ -508,9 +517,20 @@ class StopDetector:
 
     # ------------------------------------------------------------ internals --
     def _not_a_stop(self, t: _Tokens, text: str, kind: str, phrase: tuple[str, ...], start: int, end: int,
-                    covered: list[tuple[int, int]], shouting: bool, going_on: bool) -> str | None:
+                    covered: list[tuple[int, int]], whole: _Utterance) -> str | None:
         """Why a matched phrase is not a request to stop, or None if it is one."""
         words = t.words
+        if whole.joking:
+            return "in a knock-knock joke"
+        if whole.game:
+            return "a game (red light, green light)"
+        if t.segment[start] in whole.told_of and (
+                kind != "stop" or (phrase[-1] in ("stop", "switch", "button") and phrase[0] != "stop")):
+            return "told of, in time gone by (\"last year someone hit the e-stop\")"
+        if whole.own_pause and " ".join(phrase) in _MILD | {"hold on", "hang on", "wait"}:
+            return "the speaker's own pause (\"hold on, let me find a pen\")"
+        if whole.reassured and phrase in _PAIN:
+            return "a small hurt the speaker says is nothing (\"ow, ... I'm fine\")"
         if any(a <= start and end <= b for a, b in covered):
             return "inside a not-stop phrase"
         if t.quoted & set(range(start, end)):
@@ -518,7 +538,7 @@ class StopDetector:
         if self._in_compound(t, phrase, start, end):
             return "part of a hyphened word (\"one-stop\")"
         about_the_robot = any(w in ("robot", "arm", "franka") for w in phrase)  # "stop the robot, Sam"
-        if not about_the_robot and self._to_a_person(text, t, start, end, shouting):
+        if not about_the_robot and self._to_a_person(text, t, start, end, whole.shouting):
             return "said to a person"
         if not about_the_robot and self._opened_to_a_person(t, start):
             return "said to a person named where the utterance opens (\"Sam, freeze! don't move\")"
@@ -544,7 +564,7 @@ class StopDetector:
             return "describes something (\"that was really careful\")"
         if self._stop_noun_talked_about(t, phrase, start, end):
             return "a stop button talked about (\"we tested the e-stop\")"
-        if phrase in _BODY_PHRASES and (going_on or self._body_part_fine(t, start, end)):
+        if phrase in _BODY_PHRASES and (whole.going_on or self._body_part_fine(t, start, end)):
             return "a body part talked about, not hurt (\"the cut on my finger is healing\")"
         if self._negated(t, start, phrase):
             return "negated (\"no need to stop\", \"don't halt\")"
@@ -562,7 +582,7 @@ class StopDetector:
             return "in a question about it (\"why did the arm stop?\")"
         if self._hypothetical(t, start):
             return "in a condition (\"if I say freeze\")"
-        if going_on and " ".join(phrase) in _MILD:
+        if whole.going_on and " ".join(phrase) in _MILD:
             return "beside \"keep going\""
         if kind == "stop":
             if (len(phrase) == 1 or phrase[-1] in _PARTICLES) and self._modifies(t, start, end, whole=len(phrase) == 1):
@@ -763,15 +783,9 @@ class StopDetector:
         ("when you reach the basket, stop above it"; "next time, pause before you let go"), or
         after "then" following a request ("put the can on the plate, then wait")."""
         words = t.words
-        first = start
-        while first > 0 and t.clause[first - 1] == t.clause[start]:
-            first -= 1
-        while first < start and words[first] in _LEAD_INS:
-            first += 1
-        opener = words[first:first + 3]
-        if first < start and t.segment[first] != t.segment[start] and (
-                opener[:1] in (["when"], ["once"], ["whenever"]) or (opener[:1] == ["after"] and opener[1:2] != ["all"])
-                or opener == ["as", "soon", "as"] or opener[:2] == ["next", "time"]):  # not "before you hit it, stop!"
+        opener = StopDetector._condition_before(t, start)
+        if (opener and opener[:2] != ["after", "all"]) \
+                or StopDetector._sentence_opener(t, start)[:2] == ["next", "time"]:  # not "before you hit it, stop!"
             return True
         if start > 0 and words[start - 1] == "then" and StopDetector._request_after(words[:start], t.clause, 0):
             return True
@@ -893,15 +907,27 @@ class StopDetector:
     def _after_a_condition_clause(t: _Tokens, start: int) -> bool:
         """Its sentence opens with a condition in a phrase of its own: "once the duck is over
         the basket, let go of it", "when it tips, stop" (the condition has not come yet)."""
+        return bool(StopDetector._condition_before(t, start))
+
+    @staticmethod
+    def _sentence_opener(t: _Tokens, start: int) -> list[str]:
+        """The first words (up to three, after lead-ins) of the sentence ``start`` is in, when
+        they open a phrase before the one ``start`` is in; else none."""
         first = start
         while first > 0 and t.clause[first - 1] == t.clause[start]:
             first -= 1
         while first < start and t.words[first] in _LEAD_INS:
             first += 1
         if first >= start or t.segment[first] == t.segment[start]:
-            return False
-        opener = t.words[first:first + 3]
-        return opener[:1] in (["once"], ["when"], ["whenever"], ["after"]) or opener == ["as", "soon", "as"]
+            return []
+        return t.words[first:first + 3]
+
+    @staticmethod
+    def _condition_before(t: _Tokens, start: int) -> list[str]:
+        """That opener, when it is a condition on time (when, once, whenever, after, as soon as)."""
+        opener = StopDetector._sentence_opener(t, start)
+        return opener if opener[:1] in (["once"], ["when"], ["whenever"], ["after"]) \
+            or opener == ["as", "soon", "as"] else []
 
     @staticmethod
     def _as_a_noun(t: _Tokens, start: int) -> bool:
