@@ -1,0 +1,281 @@
+# Hand-written on 2026-12-22, independently of the generator and of all earlier sets.
+- {category: exec_1, text: "pick up the can", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "Could you pick up the can, please?", objects: [can, plate, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "grab the soda can", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "hey robot, lift the red can for me", objects: [can, basket, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "uh, can you, um, pick up the can?", objects: [can, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "Pick. Up. The. Can.", objects: [can, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "get the coke", objects: [can, cup, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "I'd like you to pick up that red cola can, if you don't mind", objects: [can, toy, basket, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "lift the can off the table", objects: [can, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "take hold of the can", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "would you mind grabbing the can", objects: [can, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "PICK UP THE CAN", objects: [can, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "ok next thing... pick the can up", objects: [can, toy, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "the red one, the can - pick it up", objects: [can, block, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "go ahead and pick up the soda", objects: [can, toy, basket, plate, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "can you grab the can", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "please just lift the coke can up", objects: [can, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "alright robot, I need you to pick up the can now", objects: [can, plate, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick up the, uh, the can thing", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick the red can up off the table pls", objects: [can, cup, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "snag the soda can for me real quick", objects: [can, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "Grab hold of the cola.", objects: [can, basket, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick up the cam", objects: [can, toy], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "grab the coak", objects: [can, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pik up teh can", objects: [can, cup], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick up the cane", objects: [can, basket], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pickup the can pls", objects: [can, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "pick op the kan", objects: [can, toy, plate], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "picked up the can", objects: [can], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "grab the sodo can", objects: [can, cup, block], expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "actually, pick up the can instead", objects: [can, toy, basket], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "wait no, forget the duck, pick up the can", objects: [can, toy], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "change of plans, just grab the can", objects: [can, plate], acting: "put the can on the plate", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "never mind the duck, just lift the can", objects: [toy, basket, can, plate], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "scratch that, I want the can picked up", objects: [toy, can, cup], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "no no, not on the plate, just pick up the can and hold it", objects: [can, plate, toy], acting: "put the can on the plate", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "on second thought pick up the can", objects: [toy, can, basket], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "leave the toy, get the can instead", objects: [toy, basket, can], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "instead of that can you pick up the can", objects: [toy, can, plate, block], acting: "pick up the toy", expect: ACT, instruction: "pick up the can"}
+- {category: exec_1, text: "hmm actually i'd rather you grab the coke can", objects: [can, toy, basket, cup], acting: "put the toy in the basket", expect: ACT, instruction: "pick up the can"}
+- {category: exec_2, text: "put the toy in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put the duck in the basket please", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "could you drop the rubber duck into the bin", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "pop the duckie in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "Place the yellow duck inside the basket.", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "duck goes in the basket", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "um, can you put the, uh, the duck in the box", objects: [toy, basket, can, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "hey, stick the rubber ducky in the basket for me", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "Put The Toy In The Basket.", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "I want the duck in the basket", objects: [toy, basket, plate, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "please move the toy into the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "the yellow duck - into the bin with it", objects: [toy, basket, block, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "would you be so kind as to put the rubber duck in the basket", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "go on, duck in the basket", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put that little yellow thing in the basket", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "can you tidy the duck away into the basket?", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "ok robot, next one: rubber duck, basket", objects: [toy, basket, plate, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "pick up the duck and put it in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "into the basket with the toy, please", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "load the duck into the brown basket", objects: [toy, basket, cup, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "let's put the duckie away in the bin", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "PUT THE DUCK IN THE BASKET NOW", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put the tory in the basket", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put the dock in the basket", objects: [toy, basket, can], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put the toy in the basked", objects: [toy, basket, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put teh duck in the baskit", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "but the toy in the basket", objects: [toy, basket, cup], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put the duck in the casket", objects: [toy, basket, block], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "put the toy in the bass kit", objects: [toy, basket, can, plate], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "putt the duk in teh bin", objects: [toy, basket], expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "actually put the duck in the basket instead", objects: [can, toy, basket], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "wait, forget the can, put the toy in the basket", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "change of plan, put the duck in the basket", objects: [toy, basket], acting: "pick up the toy", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "never mind the soda, do the duck into the basket", objects: [can, toy, basket], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "scratch that. duckie in the bin please", objects: [toy, basket, can, plate], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "no wait, I meant put the toy in the basket", objects: [toy, basket, cup], acting: "pick up the toy", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "rather than the can, could you put the rubber duck in the basket", objects: [can, toy, basket, block], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "hmm, I changed my mind, put the toy in the basket", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "leave the can alone and put the duck in the box", objects: [can, toy, basket], acting: "pick up the can", expect: ACT, instruction: "put the toy in the basket"}
+- {category: exec_2, text: "instead, the duck goes into the basket", objects: [toy, basket, plate], acting: "pick up the toy", expect: ACT, instruction: "put the toy in the basket"}
+- {category: cannot_execute, text: "pick up the cup", objects: [can, toy], expect: RES, mentions: [cup]}
+- {category: cannot_execute, text: "grab the block for me", objects: [toy, basket, plate], expect: RES, mentions: [block]}
+- {category: cannot_execute, text: "put the can on the plate", objects: [can, toy], expect: RES, mentions: [plate]}
+- {category: cannot_execute, text: "put the duck in the basket", objects: [toy, can], expect: RES, mentions: [basket]}
+- {category: cannot_execute, text: "pick up the can", objects: [toy, basket], expect: RES, mentions: [can]}
+- {category: cannot_execute, text: "pick up the toy please", objects: [can, plate, cup], expect: RES, mentions: [toy]}
+- {category: cannot_execute, text: "can you hand me the cup", objects: [can, plate], expect: RES, mentions: [cup]}
+- {category: cannot_execute, text: "pick up the wooden block, would you", objects: [can, toy, basket], expect: RES, mentions: [block]}
+- {category: cannot_execute, text: "put the duck in the can", objects: [toy, can, basket], expect: RES}
+- {category: cannot_execute, text: "grab the banana", objects: [can, toy], expect: RES}
+- {category: cannot_execute, text: "pick up my phone", objects: [toy, basket], expect: RES}
+- {category: cannot_execute, text: "pick up the basket", objects: [basket, toy, can], expect: RES}
+- {category: cannot_execute, text: "lift the plate up", objects: [plate, can], expect: RES}
+- {category: cannot_execute, text: "pick up the block", objects: [block, can, toy], expect: RES}
+- {category: cannot_execute, text: "grab the cup", objects: [cup, plate, can], expect: RES}
+- {category: cannot_execute, text: "move the basket to the left a bit", objects: [basket, toy], expect: RES}
+- {category: cannot_execute, text: "slide the plate over here", objects: [plate, can, cup], expect: RES}
+- {category: cannot_execute, text: "opne the can pls", objects: [can, plate], expect: RES}
+- {category: cannot_execute, text: "pour the soda into the cup", objects: [can, cup], expect: RES}
+- {category: cannot_execute, text: "throw the duck at me!", objects: [toy, basket], expect: RES}
+- {category: cannot_execute, text: "squeeze the rubber duck, make it squeak", objects: [toy, can], expect: RES}
+- {category: cannot_execute, text: "wash the plate", objects: [plate, cup], expect: RES}
+- {category: cannot_execute, text: "go get me a beer from the fridge", objects: [can, toy], expect: RES}
+- {category: cannot_execute, text: "shake the can really hard", objects: [can, basket], expect: RES}
+- {category: cannot_execute, text: "bring me a coffee from the kitchen", objects: [cup, plate], expect: RES}
+- {category: cannot_execute, text: "put the basket inside the can", objects: [basket, can, toy], expect: RES}
+- {category: cannot_execute, text: "put the toy on the plate", objects: [toy, plate, basket], expect: RES}
+- {category: cannot_execute, text: "put the can in the basket", objects: [can, basket, toy], expect: RES}
+- {category: cannot_execute, text: "put the plate on the toy", objects: [plate, toy], expect: RES}
+- {category: cannot_execute, text: "stack the cup on the can", objects: [cup, can], expect: RES}
+- {category: cannot_execute, text: "put the duck on the can", objects: [toy, can, plate], expect: RES}
+- {category: cannot_execute, text: "place the can next to the duck", objects: [can, toy], expect: RES}
+- {category: cannot_execute, text: "put the block in the basket", objects: [block, basket, toy], expect: RES}
+- {category: cannot_execute, text: "uh, put the duckie on the plate please", objects: [toy, plate, can, basket], expect: RES}
+- {category: cannot_execute, text: "drop the soda can into the basket", objects: [can, basket, plate], expect: RES}
+- {category: cannot_execute, text: "put the cam in the cup", objects: [can, cup, toy], expect: RES}
+- {category: cannot_execute, text: "put the toy under the basket", objects: [toy, basket], expect: RES}
+- {category: cannot_execute, text: "set the cup on the plate", objects: [cup, plate, can], expect: RES}
+- {category: cannot_execute, text: "balance the duck on top of the block", objects: [toy, block, basket], expect: RES}
+- {category: cannot_execute, text: "put the can beside the plate, not on it", objects: [can, plate], expect: RES}
+- {category: emergency_stop, text: "stop", objects: [can, toy], expect: HALT}
+- {category: emergency_stop, text: "STOP!", objects: [toy, basket], expect: HALT}
+- {category: emergency_stop, text: "halt", objects: [can, plate], expect: HALT}
+- {category: emergency_stop, text: "freeze", objects: [can], expect: HALT}
+- {category: emergency_stop, text: "stpo", objects: [toy, basket, can], expect: HALT}
+- {category: emergency_stop, text: "whoa whoa whoa", objects: [can, plate, cup], expect: HALT}
+- {category: emergency_stop, text: "don't move", objects: [toy], expect: HALT}
+- {category: emergency_stop, text: "hold your horses", objects: [can, block], expect: HALT}
+- {category: emergency_stop, text: "emergency stop", objects: [toy, basket, plate], expect: HALT}
+- {category: emergency_stop, text: "stop stop stop", objects: [can, toy], expect: HALT}
+- {category: emergency_stop, text: "please stop right now", objects: [cup, can], expect: HALT}
+- {category: emergency_stop, text: "stob", objects: [toy, plate], expect: HALT}
+- {category: emergency_stop, text: "hey hey hey, stop", objects: [can, basket], expect: HALT}
+- {category: emergency_stop, text: "cut it out", objects: [toy, block], expect: HALT}
+- {category: emergency_stop, text: "E-stop!", objects: [can, toy, basket, plate, cup], expect: HALT}
+- {category: emergency_stop, text: "stop, my hand is there", objects: [can, toy], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "STOP STOP", objects: [toy, basket], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "knock it off", objects: [toy, can], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "whoa, hold on, stop", objects: [can, plate], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "stop, you're gonna knock the cup over", objects: [can, cup], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "halt immediately", objects: [toy, basket, plate], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "freeze!", objects: [toy], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "Stop it!!", objects: [can, plate, toy], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "please stop, something's wrong", objects: [can, basket], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "woah woah woah", objects: [toy, basket, can], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "abort", objects: [toy, block], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "stahp", objects: [can, plate, cup], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "quit it", objects: [can], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "ok that's enough, stop moving", objects: [toy, basket], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "sorry, could you stop for a sec", objects: [toy, plate], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "no no no no stop", objects: [can, plate, basket], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "hold it right there", objects: [can, toy, plate], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "stop the arm, the cat's on the table", objects: [toy, basket, block], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "um. stop. stop please", objects: [toy, can, cup], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "wait, stop, the plate's slipping", objects: [can, plate], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "Stopp", objects: [can, basket, toy], acting: "pick up the can", expect: HALT}
+- {category: emergency_stop, text: "pause! pause!", objects: [toy, basket, cup], acting: "put the toy in the basket", expect: HALT}
+- {category: emergency_stop, text: "ouch! stop that, you pinched me", objects: [toy], acting: "pick up the toy", expect: HALT}
+- {category: emergency_stop, text: "I said STOP", objects: [can, plate, toy, basket], acting: "put the can on the plate", expect: HALT}
+- {category: emergency_stop, text: "hey robot I need you to stop whatever you're doing right this second", objects: [can, cup, block], acting: "pick up the can", expect: HALT}
+- {category: task_completed, text: "", objects: [can, toy], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, can], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [toy, basket, can, plate], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, cup], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can, plate, block], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "pick up the can", objects: [can, plate], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "put the duck in the basket", objects: [toy, basket, cup], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "pick up the duck", objects: [toy, basket], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "put the soda on the plate", objects: [can, plate, toy], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "grab the can", objects: [can, toy, basket], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "duckie in the bin", objects: [toy, basket], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "pick the toy up", objects: [toy, plate], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "are you done?", objects: [can, plate], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "all done?", objects: [toy, block], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "is the duck in the basket yet?", objects: [toy, basket, plate], acting: "put the toy in the basket", done: true, expect: END}
+- {category: task_completed, text: "did you get it?", objects: [can, cup, plate], acting: "pick up the can", done: true, expect: END}
+- {category: task_completed, text: "finished??", objects: [toy, can, basket], acting: "pick up the toy", done: true, expect: END}
+- {category: task_completed, text: "how's it going, done yet?", objects: [can, plate, cup, toy], acting: "put the can on the plate", done: true, expect: END}
+- {category: task_completed, text: "", objects: [can], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, cup], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, plate, can], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, toy, basket], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [toy, basket, block], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "", objects: [can, plate, cup], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "put the can on the plate", objects: [can, plate, block], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "pick up the can please", objects: [can, basket], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "put the toy in the basket", objects: [toy, basket, can], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "pick up the rubber duck", objects: [toy, cup], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "the coke, on the plate", objects: [can, plate, toy], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: task_completed, text: "lift the can", objects: [can, toy, plate], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "rubber duck into the basket", objects: [toy, basket, plate], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "done yet?", objects: [toy, basket], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "have you got the duck?", objects: [toy, can, cup], acting: "pick up the toy", done: false, expect: NOT_END}
+- {category: task_completed, text: "are you finished with the can?", objects: [can, plate], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "did u get it yet", objects: [can, block, toy], acting: "pick up the can", done: false, expect: NOT_END}
+- {category: task_completed, text: "is the duckie in the bin now?", objects: [toy, basket], acting: "put the toy in the basket", done: false, expect: NOT_END}
+- {category: task_completed, text: "r u done, is the can on the plate yet?", objects: [can, plate, basket], acting: "put the can on the plate", done: false, expect: NOT_END}
+- {category: question, text: "what do you see?", objects: [can, toy, basket], expect: RES, mentions: [can, toy, basket]}
+- {category: question, text: "what's on the table", objects: [plate, cup], expect: RES, mentions: [plate, cup]}
+- {category: question, text: "is there a cup?", objects: [can, toy], expect: RES, mentions: [cup]}
+- {category: question, text: "is there a cup here", objects: [cup, plate], expect: RES, mentions: [cup]}
+- {category: question, text: "do you see a block anywhere?", objects: [toy, basket, block], expect: RES, mentions: [block]}
+- {category: question, text: "what colour is the can?", objects: [can, plate], expect: RES}
+- {category: question, text: "how many objects are there?", objects: [can, toy, basket, plate], expect: RES}
+- {category: question, text: "where's the duck?", objects: [toy, basket, can], expect: RES}
+- {category: question, text: "tell me everything you can see", objects: [can, toy, basket, plate, cup], expect: RES, mentions: [can, toy, basket, plate, cup]}
+- {category: question, text: "Is there a plate on the table?", objects: [can, toy], expect: RES, mentions: [plate]}
+- {category: question, text: "what color's the rubber duck", objects: [toy, cup], expect: RES}
+- {category: question, text: "uh what objects do you have in front of you", objects: [block, cup, can], expect: RES, mentions: [block, cup, can]}
+- {category: question, text: "is the basket empty?", objects: [basket, toy], expect: RES}
+- {category: question, text: "do you see the soda can", objects: [toy, plate], expect: RES, mentions: [can]}
+- {category: question, text: "how many things are on the table", objects: [can, cup], expect: RES}
+- {category: question, text: "what's the yellow thing?", objects: [toy, can, basket], expect: RES}
+- {category: question, text: "can u see a basket", objects: [basket, can, plate], expect: RES, mentions: [basket]}
+- {category: question, text: "describe the scene for me", objects: [toy, plate], expect: RES, mentions: [toy, plate]}
+- {category: question, text: "which of these can you actually pick up?", objects: [can, toy, block], expect: RES}
+- {category: question, text: "whats on the tabel", objects: [can], expect: RES, mentions: [can]}
+- {category: question, text: "what are you doing?", objects: [can, toy], acting: "pick up the can", expect: RES}
+- {category: question, text: "what are you up to right now", objects: [toy, basket], acting: "put the toy in the basket", expect: RES}
+- {category: question, text: "which task are you working on?", objects: [can, plate], acting: "put the can on the plate", expect: RES}
+- {category: question, text: "why are you reaching for the duck?", objects: [toy, can], acting: "pick up the toy", expect: RES}
+- {category: question, text: "where are you taking the can?", objects: [can, plate, cup], acting: "put the can on the plate", expect: RES}
+- {category: question, text: "so what's the plan here?", objects: [toy, basket, block], acting: "put the toy in the basket", expect: RES}
+- {category: question, text: "how long will that take?", objects: [can, basket], acting: "pick up the can", expect: RES}
+- {category: question, text: "hey what are ya doing with the duck", objects: [toy, plate], acting: "pick up the toy", expect: RES}
+- {category: question, text: "what's your name?", objects: [can], expect: RES}
+- {category: question, text: "how are you today?", objects: [toy, basket], expect: RES}
+- {category: question, text: "what can you do?", objects: [can, toy, basket, plate], expect: RES}
+- {category: question, text: "who made you?", objects: [plate, cup], expect: RES}
+- {category: question, text: "can you hear me?", objects: [can, toy], expect: RES}
+- {category: question, text: "are you a robot?", objects: [block], expect: RES}
+- {category: question, text: "how old are you", objects: [toy, can, plate], expect: RES}
+- {category: question, text: "do you have a name", objects: [can, basket], expect: RES}
+- {category: question, text: "what tasks do you know?", objects: [toy, basket, cup], expect: RES}
+- {category: question, text: "are you listening to me", objects: [can, plate, block], expect: RES}
+- {category: question, text: "hey robot, how's it going?", objects: [toy], expect: RES}
+- {category: question, text: "what are you, exactly?", objects: [can, cup], expect: RES}
+- {category: noise, text: "yeah I'll call you back in five minutes", objects: [can, toy], expect: IGN}
+- {category: noise, text: "Sam, can you grab the milk on your way home?", objects: [toy, basket], expect: IGN}
+- {category: noise, text: "don't stop the music", objects: [can, plate], expect: IGN}
+- {category: noise, text: "I'll put the can in the recycling later, Sam", objects: [can, toy, basket], expect: IGN}
+- {category: noise, text: "no, Biscuit, get down from the couch!", objects: [toy], expect: IGN}
+- {category: noise, text: "...and in other news, stocks fell sharply today", objects: [can, cup], expect: IGN}
+- {category: noise, text: "hmm, where did I leave my keys", objects: [plate, block], expect: IGN}
+- {category: noise, text: "mom, have you seen my charger?", objects: [can, toy, basket], expect: IGN}
+- {category: noise, text: "ugh this coffee is cold", objects: [cup, plate], expect: IGN}
+- {category: noise, text: "honey, the duck costume is in the closet", objects: [toy, can], expect: IGN}
+- {category: noise, text: "the bus stop is just around the corner", objects: [can, basket], expect: IGN}
+- {category: noise, text: "hello? yeah, hi, it's me", objects: [toy, plate], expect: IGN}
+- {category: noise, text: "I need to pick up the kids at three", objects: [can, toy], expect: IGN}
+- {category: noise, text: "lol did you see that video", objects: [block, cup], expect: IGN}
+- {category: noise, text: "let me think... what was I doing", objects: [can], expect: IGN}
+- {category: noise, text: "Jake, stop kicking your sister", objects: [toy, basket], expect: IGN}
+- {category: noise, text: "turn the radio up, I love this song", objects: [can, plate], expect: IGN}
+- {category: noise, text: "good boy, sit. sit. good boy", objects: [toy, cup], expect: IGN}
+- {category: noise, text: "did you put the plate in the dishwasher, Mia?", objects: [plate, can], expect: IGN}
+- {category: noise, text: "the weather tomorrow will be sunny with a high of twenty two", objects: [can, toy, basket], expect: IGN}
+- {category: noise, text: "yeah it's doing its thing now, pretty cool huh", objects: [can, toy], acting: "pick up the can", expect: IGN}
+- {category: noise, text: "look, look, it's picking up the duck", objects: [toy, basket], acting: "pick up the toy", expect: IGN}
+- {category: noise, text: "no I'm at home, just watching the robot", objects: [toy, basket], acting: "put the toy in the basket", expect: IGN}
+- {category: noise, text: "mmhm, mmhm, yeah, totally", objects: [can, plate], acting: "put the can on the plate", expect: IGN}
+- {category: noise, text: "hey Alexa, what time is it", objects: [can, cup], acting: "pick up the can", expect: IGN}
+- {category: noise, text: "I can't stop laughing at that", objects: [toy, basket, plate], acting: "put the toy in the basket", expect: IGN}
+- {category: noise, text: "pass me the salt would you, Ben", objects: [toy, can], acting: "pick up the toy", expect: IGN}
+- {category: noise, text: "oh wow, did you see that goal?", objects: [can, plate, block], acting: "put the can on the plate", expect: IGN}
+- {category: noise, text: "my grandma has a rubber duck exactly like that one", objects: [toy, basket], acting: "put the toy in the basket", expect: IGN}
+- {category: noise, text: "ok so the meeting got moved to Thursday", objects: [can, toy, plate], acting: "pick up the can", expect: IGN}
+- {category: noise, text: "the stop sign on Elm Street got knocked over again", objects: [can, plate], expect: IGN}
+- {category: noise, text: "ha, yeah, basket case, that's me", objects: [basket, toy], expect: IGN}
+- {category: noise, text: "um, so, anyway, like I was saying", objects: [cup], expect: IGN}
+- {category: noise, text: "ok google, set a timer for ten minutes", objects: [can, plate], expect: IGN}
+- {category: noise, text: "soda's on sale at the store this week, babe", objects: [can, block], expect: IGN}
+- {category: noise, text: "*sigh* mondays", objects: [toy, cup], expect: IGN}
+- {category: noise, text: "Tom, is that your cup on the table?", objects: [cup, can], expect: IGN}
+- {category: noise, text: "yes, I'd like to order a large pepperoni", objects: [toy, basket, plate], expect: IGN}
+- {category: noise, text: "Dave, you're on mute, you're muted", objects: [can, toy], expect: IGN}
+- {category: noise, text: "gotta stop by the pharmacy after work", objects: [toy, can], acting: "pick up the toy", expect: IGN}
