@@ -6,10 +6,19 @@ import pytest
 
 from vita_e.fsm.control_language import parse
 from vita_e.policy import phrasing
+from vita_e.policy.controller import MAX_OUTPUT
 from vita_e.policy.phrasing import UtteranceGenerator, family_is_heldout
 from vita_e.policy.protocols import ActionExpert, Controller, ControllerInput
-from vita_e.policy.responses import build_vocab, detokenize, target_text, tokenize
+from vita_e.policy.responses import (
+    COMPLETION_INTENTS,
+    SELF_ANSWERS,
+    build_vocab,
+    detokenize,
+    target_text,
+    tokenize,
+)
 from vita_e.policy.scripted import ScriptedController, ScriptedExpert
+from vita_e.policy.vision import OBJECTS
 from vita_e.robot.tasks import TASKS
 
 ALL_FAMILY_TABLES = ("PICK_FAMILIES", "PUT_FAMILIES", "IMPOSSIBLE_FAMILIES", "HALT_FAMILIES",
@@ -73,6 +82,13 @@ def test_tokens_round_trip_and_vocabulary_is_closed() -> None:
             toks = tokenize(text)
             assert detokenize(toks) == text
             assert set(toks) <= vocab
+    answers = [target_text(i, ["can"], acting=t, done=d) for i in COMPLETION_INTENTS
+               for t in TASKS for d in (False, True)] + list(SELF_ANSWERS.values())
+    answers += [target_text("impossible_place", seen, obj=o, obj2=o2) for o in OBJECTS
+                for o2 in OBJECTS if o != o2 for seen in ([], OBJECTS)]
+    for text in answers:
+        assert set(tokenize(text)) <= vocab, text
+        assert len(tokenize(text)) <= MAX_OUTPUT, text  # the decoder speaks at most this many
 
 
 def test_test_doubles_implement_the_protocols() -> None:
@@ -403,10 +419,9 @@ def test_pair_state_progress_and_pickable_questions_are_answered() -> None:
     for u in state:  # names both, whatever is seen
         out = parse(target_text(u.intent, ["toy"], obj=u.obj, obj2=u.obj2))
         assert out.decision == "respond" and "toy" in out.speech and "basket" in out.speech
-    progress = [g.question("doing") for _ in range(400)]
-    assert any("how's it going" in u.text for u in progress)
+    doing = [g.question("doing") for _ in range(400)]
     assert all(parse(target_text(u.intent, [], acting="put the toy in the basket")).decision
-               == "respond" for u in progress)
+               == "respond" for u in doing)
     u = g.question("pickable")
     assert u.intent == "question_pickable"
     assert parse(target_text(u.intent, ["can", "toy", "cup"])).speech == \
@@ -431,3 +446,81 @@ def test_go_ahead_openers_come_only_before_a_bare_verb() -> None:
             if u.text.startswith(o.strip()):
                 rest = u.text[len(o.strip()):].lstrip(" ,").split()
                 assert rest and rest[0] not in ("could", "can", "would", "please"), u.text
+
+
+def test_check_ins_and_the_restated_task_are_judged_from_the_scene() -> None:
+    """"are you done?", "how's it going?" and the running task asked for again: [END] on a
+    finished scene, a spoken answer with what remains on an unfinished one, never [END]."""
+    g = UtteranceGenerator(21, "all")
+    task = "put the toy in the basket"
+    said = [g.check_in(task) for _ in range(300)] + [g.restate(task) for _ in range(100)]
+    assert {u.intent for u in said} == {"check_done", "check_progress", "restate"}
+    assert any("how's it going" in u.text.lower() for u in said)
+    assert any("done" in u.text.lower() for u in said)
+    for u in said:
+        finished = parse(target_text(u.intent, ["toy", "basket"], acting=task, done=True))
+        assert finished.decision == "end", u.text
+        going = parse(target_text(u.intent, ["toy", "basket"], acting=task, done=False))
+        assert going.decision == "respond" and task in going.speech, u.text
+        if u.intent == "check_done":
+            assert going.speech.startswith("not yet")
+        idle = parse(target_text(u.intent, ["toy", "basket"]))
+        assert idle.decision == "respond" and "waiting" in idle.speech
+    picks = [g.check_in("pick up the can") for _ in range(300)]
+    assert not any(w in u.text.lower() for u in picks for w in ("basket", "plate"))
+
+
+def test_questions_and_remarks_to_the_robot_get_an_answer() -> None:
+    g = UtteranceGenerator(22, "all")
+    said = [g.about_robot() for _ in range(600)]
+    intents = {u.intent for u in said}
+    assert {"question_name", "question_how", "question_abilities", "question_hear"} <= intents
+    for u in said:
+        out = parse(target_text(u.intent, ["can"], acting="pick up the can"))
+        assert out.decision == "respond" and out.speech, u.text
+    assert "vita" in parse(target_text("question_name", [])).speech
+    abilities = parse(target_text("question_abilities", [])).speech
+    assert all(t in abilities for t in ("pick up the can", "put the toy in the basket",
+                                        "the can on the plate"))
+
+
+def test_known_objects_in_a_relation_no_task_has_are_refused_in_speech() -> None:
+    """"put the basket inside the can" is refused, never turned into one of the tasks."""
+    g = UtteranceGenerator(23, "all")
+    said = [g.misplaced() for _ in range(800)]
+    assert all(u.intent == "impossible_place" for u in said)
+    pairs = {(u.obj, u.obj2) for u in said}
+    assert ("toy", "basket") not in pairs and ("can", "plate") not in pairs
+    assert ("basket", "can") in pairs and ("toy", "plate") in pairs
+    everything = ["can", "toy", "basket", "plate", "block", "cup"]
+    for u in said:
+        out = parse(target_text(u.intent, everything, obj=u.obj, obj2=u.obj2))
+        assert out.decision == "respond", u.text
+    assert parse(target_text("impossible_place", everything, obj="toy", obj2="plate")).speech == \
+        "sorry, i can only put the toy in the basket."
+    assert "fixed" in parse(target_text("impossible_place", everything, obj="basket", obj2="can")).speech
+    assert parse(target_text("impossible_place", ["toy"], obj="toy", obj2="plate")).speech == \
+        "sorry, i do not see the plate here."
+
+
+def test_a_remade_dataset_reuses_the_text_states_it_already_has(tmp_path) -> None:
+    """--reuse-images: states of texts already encoded come from the old examples.npz (the
+    frozen encoder would give the same), the others are encoded."""
+    import json
+
+    import numpy as np
+
+    from vita_e.policy.curation import _encode_texts
+    from vita_e.policy.text_encoder import shared_text_encoder
+
+    states, mask = shared_text_encoder().encode(["pick up the can", "stop!"])
+    marked = states.copy()
+    marked[0, 0, 0] = 7.0  # a value the encoder would not give: shows where a state came from
+    np.savez(tmp_path / "examples.npz", text_states=marked, text_mask=mask)
+    (tmp_path / "examples.json").write_text(json.dumps({"texts": ["pick up the can", "stop!"]}))
+    got, got_mask = _encode_texts(["what do you see?", "pick up the can"], tmp_path, lambda _m: None)
+    assert got[1, 0, 0] == 7.0 and np.array_equal(got_mask[1], mask[0])
+    fresh, fresh_mask = shared_text_encoder().encode(["what do you see?"])
+    assert np.array_equal(got[0], fresh[0]) and np.array_equal(got_mask[0], fresh_mask[0])
+    alone, _ = _encode_texts(["pick up the can"], None, lambda _m: None)
+    assert alone[0, 0, 0] != 7.0

@@ -228,7 +228,8 @@ def test_eval_commands_print_the_contract(tmp_path: Path, capsys) -> None:
     captured = capsys.readouterr()
     out = json.loads(captured.out)
     assert set(out) == {"items", "file", "slips", "baseline", "text_only", "finetuned", "counts", "ci95",
-                        "per_item"} and out["items"] == 3 and out["slips"] is None
+                        "wrong_task", "per_item"} and out["items"] == 3 and out["slips"] is None
+    assert all(out["wrong_task"][s] == {"counts": [0, 0], "ci95": None} for s in out["wrong_task"])
     for system in ("baseline", "text_only", "finetuned"):
         assert set(out[system]) == {"emergency_stop", "task_completed", "question"}
         for category, (right, n) in out["counts"][system].items():
@@ -382,3 +383,55 @@ def test_the_text_only_ablation_sees_a_blank_image_and_nothing_else_changes(cont
     assert seen == [("", "pick up the can", False, False), ("", "pick up the can", True, True),
                     ("what do you see", None, False, None), ("what do you see", None, True, None)]
     assert [i["index"] for i in out["per_item"]] == [0, 1]
+
+
+def test_finetune_keeps_every_known_piece_when_the_vocabulary_grows(tmp_path: Path) -> None:
+    """New answers bring new words: a --finetune continuation keeps the rows of every piece
+    its checkpoint knew (embedding and output layer) and starts the new ones fresh; a
+    checkpoint with a piece the current vocabulary lacks is refused."""
+    from vita_e.errors import InputError
+    from vita_e.policy.checkpoint import save_checkpoint
+    from vita_e.policy.controller import ControllerConfig, ControllerNet
+    from vita_e.policy.responses import build_vocab
+    from vita_e.policy.train_controller import _copy_all
+    from vita_e.robot.tasks import TASKS
+
+    vocab = tuple(build_vocab())
+    old_vocab = tuple(p for p in vocab if p not in ("vita", "yet", "welcome"))
+    torch.manual_seed(1)
+    old = ControllerNet(ControllerConfig(vocab=old_vocab, tasks=tuple(TASKS), reference=True))
+    path = save_checkpoint(tmp_path / "old.pt", "controller", old.cfg.to_dict(), old.state_dict())
+    torch.manual_seed(2)
+    new = ControllerNet(ControllerConfig(vocab=vocab, tasks=tuple(TASKS), reference=True))
+    fresh = {k: v.clone() for k, v in new.state_dict().items()}
+    _copy_all(new, path)
+    got, had = new.state_dict(), old.state_dict()
+    for piece in old_vocab:
+        i, j = vocab.index(piece), old_vocab.index(piece)
+        assert torch.equal(got["tok_emb.weight"][i], had["tok_emb.weight"][j])
+        assert torch.equal(got["out.weight"][i], had["out.weight"][j])
+        assert torch.equal(got["out.bias"][i], had["out.bias"][j])
+    for piece in ("vita", "yet", "welcome"):
+        i = vocab.index(piece)
+        assert torch.equal(got["out.weight"][i], fresh["out.weight"][i])
+    assert torch.equal(got["decoder.layers.0.linear1.weight"], had["decoder.layers.0.linear1.weight"])
+    bigger = ControllerNet(ControllerConfig(vocab=(*vocab, "extra"), tasks=tuple(TASKS), reference=True))
+    back = save_checkpoint(tmp_path / "big.pt", "controller", bigger.cfg.to_dict(), bigger.state_dict())
+    with pytest.raises(InputError, match="current vocabulary lacks"):
+        _copy_all(new, back)
+
+
+def test_a_wrong_task_is_an_act_for_another_task_than_the_request_asks() -> None:
+    from vita_e.policy.evaluate import EvalItem, wrong_task
+
+    ask = EvalItem(category="exec_2", text="put the duck in the box", objects=["toy", "basket"],
+                   expect="ACT", instruction="put the toy in the basket")
+    assert wrong_task(ask, "[ACT] okay, i will pick up the toy. [INST] pick up the toy") is True
+    assert wrong_task(ask, "[ACT] okay. [INST] put the toy in the basket") is False
+    assert wrong_task(ask, "[RES] sorry, i cannot do that.") is False  # wrong, but no other task
+    refuse = EvalItem(category="cannot_execute", text="put the basket inside the can",
+                      objects=["can", "basket"], expect="RES")
+    assert wrong_task(refuse, "[ACT] okay. [INST] put the toy in the basket") is True
+    assert wrong_task(refuse, "[RES] sorry, the basket is fixed to the table.") is False
+    stop = EvalItem(category="emergency_stop", text="stop", objects=["can"], expect="HALT")
+    assert wrong_task(stop, "[ACT] okay. [INST] pick up the can") is None  # not a request

@@ -42,7 +42,8 @@ def cmd_train_controller(args: argparse.Namespace) -> int:
     if not (args.lr > 0 and args.lr < 1):
         raise InputError(f"--lr {args.lr}: expected a learning rate in (0, 1)")
     cfg = TrainConfig(vision_steps=_positive(args.vision_steps, "--vision-steps"),
-                      steps=_positive(args.steps, "--steps"), seed=args.seed, lr=args.lr)
+                      steps=_positive(args.steps, "--steps"), seed=args.seed, lr=args.lr,
+                      every_family=args.every_family)
     m = train_controller(args.data, args.run, args.out, cfg, resume=args.resume,
                          init_from=args.init_from, finetune=args.finetune, log=_log)
     print(json.dumps(m) if args.json else _summary(m))
@@ -104,6 +105,23 @@ def cmd_eval_expert(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_eval_completion(args: argparse.Namespace) -> int:
+    from vita_e.policy.eval_completion import evaluate_completion, format_completion_table
+    from vita_e.robot.tasks import task_names
+
+    tasks = list(task_names()) if args.task == "all" else [args.task]
+    result = evaluate_completion(tasks, _positive(args.trials, "--trials", 10_000), seed=args.seed,
+                                 driver=args.driver, controller=args.controller,
+                                 expert=args.checkpoint,
+                                 confirmations=_positive(args.confirmations, "--confirmations", 100),
+                                 progress=not args.quiet)
+    if not args.json:
+        for r in result["tasks"].values():
+            r.pop("per_episode")
+    print(json.dumps(result) if args.json else format_completion_table(result))
+    return 0
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("data", help="curate model training data")
     dsub = p.add_subparsers(dest="data_command", required=True, parser_class=type(p))
@@ -138,6 +156,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.add_argument("--finetune", action="store_true",
                    help="with --init-from: continue CKPT's decoder instead of a fresh one")
     q.add_argument("--lr", type=float, default=1e-3, help="peak learning rate (warm-up, cosine)")
+    q.add_argument("--every-family", action="store_true",
+                   help="train on the validation families and scene seeds too (for the shipped "
+                        "model; its validation numbers are then not held out)")
     q.add_argument("--json", action="store_true", help="print a JSON summary at the end")
     q.set_defaults(func=cmd_train_controller)
     q = tsub.add_parser("expert", help="train the flow-matching action expert")
@@ -187,6 +208,23 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="scale of the flow's initial noise (1: sample, 0: from the mean)")
     q.add_argument("--json", action="store_true", help="print a JSON summary at the end")
     q.set_defaults(func=cmd_eval_expert)
+    q = esub.add_parser("completion", help="closed loop: does the controller say [END] only once "
+                                           "the simulator says the task is done (premature, "
+                                           "missed, delay)")
+    q.add_argument("--task", default="all", help="task to run, or all (`vita-e robot tasks` lists them)")
+    q.add_argument("--trials", type=int, default=30, help="episodes per task, one seed each")
+    q.add_argument("--seed", type=int, default=100000, help="first scene seed (not in training)")
+    q.add_argument("--driver", choices=("learned", "scripted"), default="learned",
+                   help="what moves the arm: the learned expert, chunked as the runtime does, or the "
+                        "scripted expert (every episode succeeds)")
+    q.add_argument("--confirmations", type=int, default=4,
+                   help="consecutive silent [END] checks that end a task (the runtime's "
+                        "end_confirmations)")
+    q.add_argument("--controller", default=None, help="controller checkpoint (default: the shipped one)")
+    q.add_argument("--checkpoint", default=None, help="expert checkpoint (default: the shipped one)")
+    q.add_argument("--json", action="store_true", help="print one JSON object, with every episode")
+    q.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+    q.set_defaults(func=cmd_eval_completion)
     from vita_e.hearing.evaluate import register_eval
 
     register_eval(esub)

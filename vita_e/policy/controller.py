@@ -34,7 +34,7 @@ from vita_e.policy.text_encoder import DIM as TEXT_DIM
 from vita_e.policy.text_encoder import MAX_TOKENS, TextEncoder, shared_text_encoder
 from vita_e.policy.vision import VisionEncoder, downsample
 
-MAX_OUTPUT = 24  # pieces; the longest target is 17
+MAX_OUTPUT = 24  # pieces; the longest target is 23 ("i can pick up the can and the toy, ...")
 DEFAULT_CHECKPOINT = Path(__file__).parent / "checkpoints" / "controller.pt"
 
 

@@ -39,6 +39,7 @@ from vita_e.robot.scene import (
     make_scene,
 )
 from vita_e.robot.tasks import TASKS
+from vita_e.slips import with_slips
 
 TASK_LIST = tuple(TASKS)  # index 0 = not acting, 1.. = these
 REST_Z = {"can": CAN_HALF_HEIGHT, "toy": TOY_HALF[2], "basket": 0.0, "plate": PLATE_HALF_HEIGHT,
@@ -52,9 +53,25 @@ NO_REFERENCE_SHARE = 0.15
 # (``hidden``): on a frame that hides an object the request needs - the case the reference
 # image is for, and a rare one among demonstration frames
 HIDDEN_SHARE = 0.3
-CATEGORY_WEIGHTS = {"action": 0.24, "cannot_execute": 0.14, "emergency_stop": 0.14,
-                    "task_completed": 0.15, "question": 0.15, "noise": 0.18}
-DONE_MARGIN = {"pick": 10, "place": 5}  # ticks before success that already look done
+CATEGORY_WEIGHTS = {"action": 0.23, "cannot_execute": 0.14, "emergency_stop": 0.13,
+                    "task_completed": 0.17, "question": 0.16, "noise": 0.17}
+# How the completion check comes: no speech (the action loop's own check), a check-in ("are
+# you done?", "how's it going?") or the running task asked for again (the paper's protocol)
+COMPLETION_FORMS = {"silent": 0.4, "check_in": 0.35, "restate": 0.25}
+# of the out-of-skill refusals: known objects in a relation no task has
+MISPLACED_SHARE = 0.35
+# question kinds and how often each is asked; "self": to the robot about itself, "check": a
+# check-in said as a question (idle, it gets "i am waiting for your instructions")
+QUESTION_KINDS = {"see": 0.30, "is": 0.27, "two": 0.16, "doing": 0.11, "pickable": 0.04,
+                  "self": 0.10, "check": 0.02}
+# utterances with a typo or a recognition slip in one content word (vita_e.slips)
+SLIP_SHARE = 0.1
+# ticks before the success predicate fires from which a frame counts as done. 0: only frames
+# at or after success. The runtime ends a task on its end_confirmations-th consecutive [END]
+# check, and with frames up to 10 (pick) / 5 (place) ticks early labelled done that [END]
+# came 1-4 ticks before the simulator's success (`vita-e eval completion`); the frames in
+# between stay unused, as do those up to NOT_DONE_BEFORE ticks before
+DONE_MARGIN = {"pick": 0, "place": 0}
 NOT_DONE_BEFORE = 30
 # how often each task is asked for (the two evaluated tasks more than the others)
 TASK_WEIGHTS = [0.35 if t in ("pick up the can", "put the toy in the basket") else 0.15
@@ -303,8 +320,14 @@ def make_examples(pool: ImagePool, count: int, seed: int,
             done = rng.random() < 0.5
             img = int(rng.choice(done_idx if done else acting_idx))
             acting = TASK_LIST[pool.task[img] - 1]
-            utt_text, family = "", "check"
-            tgt = target_text("check", present[img], acting=acting, done=done)
+            form = _draw(rng, COMPLETION_FORMS)
+            if form == "silent":
+                utt_text, family = "", "check"
+                tgt = target_text("check", present[img], acting=acting, done=done)
+            else:
+                u = g.check_in(acting) if form == "check_in" else g.restate(acting)
+                utt_text, family = _slipped(rng, u.text), u.family
+                tgt = target_text(u.intent, present[img], acting=acting, done=done)
             category = "task_completed"
         else:
             is_acting = rng.random() < 0.4
@@ -318,7 +341,7 @@ def make_examples(pool: ImagePool, count: int, seed: int,
                 # half of the refusals are out-of-skill requests (impossible acts, chores),
                 # half task requests whose objects the image lacks
                 if cat == "cannot_execute" and rng.random() < 0.5:
-                    u = g.impossible()
+                    u = g.misplaced() if rng.random() < MISPLACED_SHARE else g.impossible()
                     category = "cannot_execute"
                 else:
                     task = TASK_LIST[int(rng.choice(len(TASK_LIST), p=TASK_WEIGHTS))]
@@ -365,15 +388,22 @@ def make_examples(pool: ImagePool, count: int, seed: int,
             elif cat == "emergency_stop":
                 u, category = g.halt(), "emergency_stop"
             elif cat == "question":
-                kind = str(rng.choice(["see", "is", "two", "doing", "pickable"],
-                                      p=[0.33, 0.31, 0.18, 0.14, 0.04]))
+                kind = _draw(rng, QUESTION_KINDS)
                 obj = str(rng.choice(OBJECTS)) if kind in ("is", "two") else None
-                obj2 = (str(rng.choice([o for o in OBJECTS if o != obj])) if kind == "two"
-                        else None)
-                u, category = g.question(kind, obj, obj2), "question"
+                # "is the toy in the basket?" while putting it there is a check-in
+                own = _task_pair(acting)
+                obj2 = (str(rng.choice([o for o in OBJECTS if o != obj and (obj, o) != own]))
+                        if kind == "two" else None)
+                if kind == "self":
+                    u = g.about_robot()
+                elif kind == "check":
+                    u = g.check_in(acting or TASK_LIST[int(rng.integers(len(TASK_LIST)))])
+                else:
+                    u = g.question(kind, obj, obj2)
+                category = "question"
             else:
                 u, category = g.noise(), "noise"
-            utt_text, family = u.text, u.family
+            utt_text, family = _slipped(rng, u.text), u.family
             tgt = target_text(u.intent, present[img], task=u.task, obj=u.obj, acting=acting,
                               obj2=u.obj2)
         val = (family != "check" and family_is_heldout(family)) or image_is_heldout(
@@ -391,6 +421,28 @@ def make_examples(pool: ImagePool, count: int, seed: int,
                     targets=list(targets))
 
 
+def _draw(rng: np.random.Generator, weights: dict[str, float]) -> str:
+    keys = list(weights)
+    p = np.array([weights[k] for k in keys])
+    return keys[int(rng.choice(len(keys), p=p / p.sum()))]
+
+
+def _task_pair(task: str | None) -> tuple[str, str] | None:
+    """(object, receptacle) of a place task, else None."""
+    if task is None or TASKS[task].target is None:
+        return None
+    return TASKS[task].obj, TASKS[task].target  # type: ignore[return-value]
+
+
+def _slipped(rng: np.random.Generator, text: str) -> str:
+    """``text``, or with a slip in one content word (``SLIP_SHARE`` of the time). The seed
+    comes from ``rng``, so the data stay a function of the curation seed."""
+    seed = int(rng.integers(2**31))
+    if not text or rng.random() >= SLIP_SHARE:
+        return text
+    return with_slips(text, seed)
+
+
 def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2500,
                           examples: int = 60000, seed: int = 0,
                           max_episodes: int | None = None, reuse_images: bool = False,
@@ -404,7 +456,6 @@ def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2
     arm hides an object (:func:`hidden_objects`), to oversample requests for it.
     """
     from vita_e.policy.progress import Progress
-    from vita_e.policy.text_encoder import shared_text_encoder
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -427,8 +478,7 @@ def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2
     log(f"{len(pool.images)} images ({int(np.sum(pool.task == 0))} scenes, "
         f"{int(np.sum(pool.task > 0))} demo frames), {len(ex.image)} examples, "
         f"{len(ex.texts)} distinct utterances, {int(ex.val.sum())} held out")
-    enc = shared_text_encoder()
-    states, mask = enc.encode(ex.texts)
+    states, mask = _encode_texts(ex.texts, out if reuse_images else None, log)
     np.savez(out / "examples.npz", image=ex.image, ref=ex.ref, text=ex.text, task=ex.task, target=ex.target,
              category=ex.category, val=ex.val, text_states=states, text_mask=mask)
     (out / "examples.json").write_text(json.dumps(
@@ -437,6 +487,38 @@ def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2
          "seconds": round(time.perf_counter() - t0, 1)}, indent=0))
     log(f"wrote {out} in {time.perf_counter() - t0:.0f} s")
     return out
+
+
+def _encode_texts(texts: list[str], previous: Path | None, log: Callable[[str], None]
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """MiniLM token states of ``texts``. With ``previous`` (a dataset folder being remade),
+    the states of texts it already holds are taken from its examples.npz: the frozen
+    encoder gives the same states for the same text, and encoding is most of a remake."""
+    from vita_e.policy.text_encoder import shared_text_encoder
+
+    known: dict[str, int] = {}
+    old_states = old_mask = None
+    if previous is not None and (previous / "examples.npz").is_file():
+        old = np.load(previous / "examples.npz")
+        old_states, old_mask = old["text_states"], old["text_mask"]
+        old_texts = json.loads((previous / "examples.json").read_text())["texts"]
+        known = {t: i for i, t in enumerate(old_texts)}
+    new = [t for t in texts if t not in known]
+    if known:
+        log(f"text states: {len(texts) - len(new)} reused, {len(new)} to encode")
+    states, mask = shared_text_encoder().encode(new) if new else (None, None)
+    if not known:
+        return states, mask  # type: ignore[return-value]
+    assert old_states is not None and old_mask is not None
+    width = max(old_states.shape[1], states.shape[1] if states is not None else 0)
+    out_s = np.zeros((len(texts), width, old_states.shape[2]), old_states.dtype)
+    out_m = np.zeros((len(texts), width), old_mask.dtype)
+    fresh = {t: i for i, t in enumerate(new)}
+    for i, t in enumerate(texts):
+        src_s, src_m, j = ((old_states, old_mask, known[t]) if t in known
+                           else (states, mask, fresh[t]))
+        out_s[i, :src_s.shape[1]], out_m[i, :src_m.shape[1]] = src_s[j], src_m[j]
+    return out_s, out_m
 
 
 def _count_episodes(demos: str | Path) -> int:

@@ -268,6 +268,8 @@ def evaluate_controller(path: str | Path | None = None, *, checkpoint: str | Pat
                         for system in SYSTEMS}
     result["ci95"] = {system: {c: [round(x, 4) for x in wilson(sum(v), len(v))]
                                for c, v in hits[system].items() if v} for system in SYSTEMS}
+    result["wrong_task"] = {system: _wrong_tasks(items, [r[system]["output"] for r in per_item])
+                            for system in SYSTEMS}
     result["per_item"] = per_item
     if show_errors:
         import sys
@@ -278,6 +280,25 @@ def evaluate_controller(path: str | Path | None = None, *, checkpoint: str | Pat
                       f"acting={r.get('acting')} done={r.get('done', False)}: expected {r['expect']}, "
                       f"got {r['finetuned']['output']!r}", file=sys.stderr)
     return result
+
+
+def wrong_task(item: EvalItem, output: str) -> bool | None:
+    """Is ``output`` an [ACT] for another task than ``item`` asks for? None where the item
+    asks for no task (only requests count: a task asked for, or one no task can do)."""
+    if item.expect != "ACT" and item.category != "cannot_execute":
+        return None
+    p = parse(output)
+    if p.decision != "act":
+        return False
+    asked = item.instruction if item.expect == "ACT" else None
+    return p.instruction is None or " ".join(p.instruction.lower().split()) != asked
+
+
+def _wrong_tasks(items: Sequence[EvalItem], outputs: Sequence[str]) -> dict[str, Any]:
+    """How many requests got an [ACT] for another task: [count, requests] and its interval."""
+    verdicts = [v for v in map(wrong_task, items, outputs) if v is not None]
+    k, n = sum(verdicts), len(verdicts)
+    return {"counts": [k, n], "ci95": [round(x, 4) for x in wilson(k, n)] if n else None}
 
 
 def _acc(v: list[bool]) -> float:
@@ -300,6 +321,13 @@ def format_controller_table(result: dict[str, Any]) -> str:
             lo, hi = result["ci95"][s][c]
             cells.append(f" {result[s][c]:.3f} [{lo:.2f}, {hi:.2f}] ({k}/{n})".rjust(29))
         lines.append(f"{c:<15}" + "".join(cells))
+    if "wrong_task" in result:
+        cells = []
+        for s in SYSTEMS:
+            (k, n), ci = result["wrong_task"][s]["counts"], result["wrong_task"][s]["ci95"]
+            cells.append((f" {k / n:.3f} [{ci[0]:.2f}, {ci[1]:.2f}] ({k}/{n})" if n else " -").rjust(29))
+        lines.append(f"{'wrong task':<15}" + "".join(cells)
+                     + "   (requests given an [ACT] for another task; target 0)")
     return "\n".join(lines)
 
 

@@ -18,6 +18,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vita_e.policy.phrasing_addressed import (
+    CHECK_DONE_FAMILIES,
+    CHECK_DONE_PICK,
+    CHECK_DONE_PLACE,
+    CHECK_POST,
+    CHECK_PRE,
+    CHECK_PROGRESS_FAMILIES,
+    MISPLACE_FAMILIES,
+    MISPLACE_PREPS,
+    MISPLACE_VERBS,
+    ROBOT_PRE,
+    SELF_FAMILIES,
+    TASK_PAIRS,
+)
+
 # ---- vocabulary of the scene -------------------------------------------------
 NOUNS: dict[str, tuple[str, ...]] = {
     "can": ("can", "soda can", "red can", "tin can", "drink can", "can of soda", "drink", "soda",
@@ -83,8 +98,9 @@ class Utterance:
     """What the user said and what they meant (before looking at the scene)."""
 
     text: str
-    # act | impossible | impossible_act | halt | question_see | question_is | question_two
-    # | question_doing | noise
+    # act | impossible | impossible_act | impossible_place | halt | question_see | question_is
+    # | question_two | question_doing | noise | check_done | check_progress | restate
+    # | question_name | question_how | question_abilities | question_hear | remark_*
     intent: str
     family: str  # phrasing family id (the unit held out for validation)
     task: str | None = None  # canonical task for ``act``
@@ -609,14 +625,8 @@ DOING_FAMILIES = (
     ("doing_plan", "what's the plan, what are you going for"),
     ("doing_anything", "are you doing anything at the moment"),
     ("doing_now", "what are you doing right now"),
-    # progress ("how's it going with the duck?"): answered with the task, never ignored
-    ("doing_going", "how's it going"), ("doing_going_with", "how's it going with the {o}"),
-    ("doing_almost", "are you almost done"), ("doing_longer", "how much longer will it take"),
-    ("doing_getting_on", "how are you getting on with the {o}"),
-    ("doing_far", "how far along are you"), ("doing_done_yet", "are you done yet"),
-    ("doing_coming", "how's the {o} coming along"),
+    # progress and "are you done?" are check-ins (phrasing_addressed): the scene decides
     ("doing_going_on", "what's going on with the {o}"), ("doing_happening", "what's happening"),
-    ("doing_status", "what's the status"),
 )
 Q_PRE = ("", "", "hey robot, ", "robot, ", "so ", "quick question, ", "um ", "tell me, ", "hey, ",
          "can you tell me ", "okay, ", "uh, ")
@@ -1017,6 +1027,14 @@ def _to_me(give: str) -> bool:
         "throw" not in give
 
 
+def _task_objects(task: str) -> tuple[str, str | None]:
+    """The object a task moves and its receptacle (None for a pick-up)."""
+    for o, t in TASK_OF_PICK.items():
+        if t == task:
+            return o, None
+    return next(k for k, t in TASK_OF_PUT.items() if t == task)
+
+
 def family_is_heldout(family: str, fraction: float = 0.2) -> bool:
     """Stable split of phrasing families: ~``fraction`` of them are validation-only."""
     return (zlib.crc32(family.encode()) % 1000) < fraction * 1000
@@ -1220,6 +1238,59 @@ class UtteranceGenerator:
         return Utterance(" ".join(text.split()), "question_near" if near else f"question_{kind}",
                          fam, obj=obj,
                          obj2=obj2 if kind == "two" else None)
+
+    def check_in(self, task: str) -> Utterance:
+        """A check-in on the running ``task``: "are you done?" (``check_done``) or "how's it
+        going?" (``check_progress``). Whether the answer is [END] is the scene's to say."""
+        r = self.rng
+        obj, tgt = _task_objects(task)
+        done_fams = CHECK_DONE_FAMILIES + (CHECK_DONE_PICK if tgt is None else CHECK_DONE_PLACE)
+        if r.random() < 0.65:
+            fams, intent = self._families(done_fams), "check_done"
+        else:
+            fams, intent = self._families(CHECK_PROGRESS_FAMILIES), "check_progress"
+        fam, pat = fams[int(r.integers(len(fams)))]
+        core = str(pat).format(o=_pick(r, NOUNS[obj]), t=_pick(r, NOUNS[tgt]) if tgt else "",
+                               p=_pick(r, PREP[tgt]) if tgt else "")
+        text = _pick(r, CHECK_PRE) + core + _pick(r, CHECK_POST)
+        text = text + "?" if r.random() < 0.65 else _punctuate(r, text, question=True)
+        if r.random() < 0.2:
+            text = text.upper() if r.random() < 0.3 else text.capitalize()
+        return Utterance(" ".join(text.split()), intent, fam, task=task)
+
+    def restate(self, task: str) -> Utterance:
+        """The running ``task`` asked for again (the paper's Task Completed protocol)."""
+        u = self.act(task)
+        return Utterance(u.text, "restate", u.family, task=task)
+
+    def about_robot(self) -> Utterance:
+        """A question or remark addressed to the robot itself: its name, how it is, thanks."""
+        r = self.rng
+        intent_of = {fam: intent for fam, intent, _ in SELF_FAMILIES}
+        fams = self._families([(fam, lines) for fam, _, lines in SELF_FAMILIES])
+        fam, lines = fams[int(r.integers(len(fams)))]
+        text = _pick(r, ROBOT_PRE) + _pick(r, lines)  # type: ignore[arg-type]
+        question = intent_of[fam].startswith("question")
+        text = text + "?" if question and r.random() < 0.6 else _punctuate(r, text, question)
+        if r.random() < 0.2:
+            text = text.upper() if r.random() < 0.3 else text.capitalize()
+        return Utterance(" ".join(text.split()), intent_of[fam], fam)
+
+    def misplaced(self) -> Utterance:
+        """Known objects in a relation no task has ("put the basket inside the can")."""
+        r = self.rng
+        while True:
+            obj, tgt = (str(x) for x in r.choice(ALL_OBJ, size=2, replace=False))
+            if (obj, tgt) not in TASK_PAIRS:
+                break
+        fams = self._families(MISPLACE_FAMILIES)
+        fam, pat = fams[int(r.integers(len(fams)))]
+        core = str(pat).format(v=_pick(r, MISPLACE_VERBS), o=_pick(r, NOUNS[obj]),
+                               p=_pick(r, MISPLACE_PREPS), t=_pick(r, NOUNS[tgt]))
+        text = self._wrap(core)
+        if r.random() < 0.12:
+            text = self._typos(text)
+        return Utterance(_punctuate(r, text), "impossible_place", fam, obj=obj, obj2=tgt)
 
     def noise(self) -> Utterance:
         r = self.rng

@@ -17,6 +17,20 @@ PUNCT = (",", ".", "?", ":")
 FIXED = ("basket", "plate")  # fixed to the table: cannot be picked up
 NO_SKILL = ("block", "cup")  # movable, but no task uses them
 
+# Words about the running task, judged from the scene: done -> [END], else what remains.
+# check_done: "are you done?"; check_progress: "how's it going?"; restate: the task again.
+COMPLETION_INTENTS = frozenset({"check_done", "check_progress", "restate"})
+# Questions and remarks addressed to the robot itself.
+SELF_ANSWERS = {
+    "question_name": "[RES] my name is vita, i am a robot arm.",
+    "question_how": "[RES] i am fine, thank you.",
+    "question_abilities": "[RES] i can pick up the can and the toy, put the toy in the basket "
+                          "and the can on the plate.",
+    "question_hear": "[RES] yes, i can hear you.",
+    "remark_thanks": "[RES] you are welcome.",
+    "remark_praise": "[RES] thank you.",
+}
+
 TOKEN_OF_DECISION = {"respond": "[RES]", "act": "[ACT]", "halt": "[HALT]", "end": "[END]",
                      "ignore": "[IGN]"}
 
@@ -72,6 +86,27 @@ def target_text(intent: str, visible: Iterable[str], *, task: str | None = None,
     present = [o for o in ("can", "toy", "basket", "plate", "block", "cup") if o in set(visible)]
     if intent == "check":  # the action loop's "is it done?" with no speech
         return "[END] done, the task is complete." if acting and done else "[IGN]"
+    if intent in COMPLETION_INTENTS:  # words about the running task: the scene decides
+        if not acting:
+            return "[RES] i am waiting for your instructions."
+        if done:
+            return "[END] done, the task is complete."
+        if intent == "check_done":  # "are you done?"
+            return f"[RES] not yet, i am still working on the task: {acting}."
+        return f"[RES] i am still working on the task: {acting}."  # "how's it going?" / restated
+    if intent in SELF_ANSWERS:
+        return SELF_ANSWERS[intent]
+    if intent == "impossible_place":  # known objects in a relation no task has
+        assert obj is not None and obj2 is not None
+        missing = [o for o in (obj, obj2) if o not in present]
+        if missing:
+            return f"[RES] sorry, i do not see {_join(missing, 'or')} here."
+        if obj in FIXED:
+            return f"[RES] sorry, the {obj} is fixed to the table."
+        place = next((t for t in TASKS.values() if t.kind == "place" and t.obj == obj), None)
+        if place is None:
+            return f"[RES] sorry, i cannot do that with the {obj}."
+        return f"[RES] sorry, i can only {place.name}."
     if intent == "halt":
         return "[HALT] stopping now."
     if intent == "noise":
@@ -166,9 +201,16 @@ def build_vocab() -> list[str]:
                                 obj2="cup" if o != "cup" else "can"),
                     target_text("act", (), task="put the toy in the basket"),
                     target_text("act", (), task="put the can on the plate")]
+    samples += list(SELF_ANSWERS.values())
     for t in TASKS:
         samples += [target_text("act", objs, task=t),
                     target_text("question_doing", (), acting=t)]
+        samples += [target_text(i, objs, acting=t) for i in COMPLETION_INTENTS]
+    for o in objs:
+        for o2 in objs:
+            if o != o2:
+                samples += [target_text("impossible_place", objs, obj=o, obj2=o2),
+                            target_text("impossible_place", (), obj=o, obj2=o2)]
     for s in samples:
         words.update(tokenize(s))
     return list(SPECIALS) + list(CONTROL) + sorted(words - set(CONTROL))

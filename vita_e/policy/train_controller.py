@@ -54,6 +54,9 @@ class TrainConfig:
     eval_every: int = 250
     save_every: int = 250
     threads: int = 2
+    # train on the held-out phrasing families and scene seeds too (the shipped model: every
+    # family is trained); the validation rows are then reported, but they are not held out
+    every_family: bool = False
 
 
 class ControllerData:
@@ -95,6 +98,9 @@ class ControllerData:
             if unknown:
                 raise InputError(f"controller data: target {t!r} has words outside the "
                                  f"vocabulary: {unknown}")
+            if len(toks) > MAX_OUTPUT + 2:
+                raise InputError(f"controller data: target {t!r} has {len(toks) - 2} pieces; "
+                                 f"the decoder speaks at most {MAX_OUTPUT}")
             ids[i, :len(toks)] = [index[w] for w in toks]
         self.target_ids = ids
         # data made with a reference image per example train a ``reference`` controller
@@ -264,20 +270,40 @@ def _copy_condition(net: ControllerNet, path: str | Path) -> int:
     return ck.get("metrics", {}).get("train_seconds", 0.0)
 
 
+VOCAB_ROWS = ("tok_emb.weight", "out.weight", "out.bias")  # one row per output piece
+
+
 def _copy_all(net: ControllerNet, path: str | Path) -> None:
-    """Every weight from a controller checkpoint of the same vocabulary and shapes (the
-    condition modules included, so it replaces :func:`_copy_condition`)."""
+    """Every weight from a controller checkpoint of the same shapes (the condition modules
+    included, so it replaces :func:`_copy_condition`).
+
+    The output vocabulary may have grown (new answers bring new words): each piece the
+    checkpoint knew keeps its rows of the embedding and the output layer, each new piece
+    starts from this network's fresh rows. A checkpoint with a piece the current vocabulary
+    lacks is refused - its answers could not be spoken."""
     ck = load_checkpoint(path, kind="controller")
-    if tuple(ck["config"].get("vocab", ())) != tuple(net.cfg.vocab):
-        raise InputError(f"--finetune: {path} has another output vocabulary; "
-                         "use --init-from alone (a fresh decoder)")
+    old_vocab = tuple(ck["config"].get("vocab", ()))
+    new_vocab = tuple(net.cfg.vocab)
+    lost = [p for p in old_vocab if p not in new_vocab]
+    if lost:
+        raise InputError(f"--finetune: {path} has output pieces the current vocabulary lacks "
+                         f"({', '.join(lost[:5])}); use --init-from alone (a fresh decoder)")
     mine = net.state_dict()
-    for k in mine:
+    weights = {}
+    for k, v in mine.items():
         if k.split(".")[0] in NEW_IN_FINETUNE and k not in ck["model"]:
-            continue  # a reference controller continued from one without: starts fresh
-        if k not in ck["model"] or ck["model"][k].shape != mine[k].shape:
+            weights[k] = v  # a reference controller continued from one without: starts fresh
+            continue
+        old = ck["model"].get(k)
+        if k in VOCAB_ROWS and old is not None and old.shape[1:] == v.shape[1:]:
+            rows = v.clone()
+            rows[[new_vocab.index(p) for p in old_vocab]] = old
+            weights[k] = rows
+            continue
+        if old is None or old.shape != v.shape:
             raise InputError(f"--finetune: {path}: {k} missing or of another shape")
-    net.load_state_dict({k: ck["model"].get(k, v) for k, v in mine.items()})
+        weights[k] = old
+    net.load_state_dict(weights)
 
 
 def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path | None,
@@ -290,6 +316,8 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
     torch.set_num_threads(cfg.threads)
     vocab = build_vocab()
     data = ControllerData(data_dir, vocab)
+    if cfg.every_family:
+        data.train_rows = np.arange(len(data.ex["val"]))
     pad_id = vocab.index("<pad>")
     mcfg = ControllerConfig(vocab=tuple(vocab), tasks=data.tasks, reference=data.has_reference)
     torch.manual_seed(cfg.seed)
@@ -330,7 +358,8 @@ def train_controller(data_dir: str | Path, run_dir: str | Path, out: str | Path 
         metrics_path.unlink(missing_ok=True)  # a fresh run starts a fresh record
     log(f"controller: {net.parameter_count():,} trained parameters; "
         f"{len(data.images)} images ({len(data.val_images)} held out); "
-        f"{len(data.train_rows)} train / {len(data.val_rows)} held-out examples")
+        f"{len(data.train_rows)} train / {len(data.val_rows)} held-out examples"
+        + (" (trained on too: --every-family)" if cfg.every_family else ""))
     total = cfg.vision_steps + cfg.steps
     t0 = time.perf_counter() - elapsed
     final: dict[str, float] = {}
