@@ -524,3 +524,28 @@ def test_a_remade_dataset_reuses_the_text_states_it_already_has(tmp_path) -> Non
     assert np.array_equal(got[0], fresh[0]) and np.array_equal(got_mask[0], fresh_mask[0])
     alone, _ = _encode_texts(["pick up the can"], None, lambda _m: None)
     assert alone[0, 0, 0] != 7.0
+
+
+def test_a_frame_is_done_only_once_the_success_predicate_holds(tmp_path) -> None:
+    """Done from the success tick on; not done up to NOT_DONE_BEFORE ticks before it; a
+    reused pool is relabelled by the same rule from the demonstrations' records."""
+    import dataclasses
+
+    import numpy as np
+
+    from vita_e.policy.curation import NOT_DONE_BEFORE, demo_frames, done_label, relabel_done
+    from vita_e.robot.dataset import Dataset
+    from vita_e.robot.demos import record_demos
+
+    for kind in ("pick", "place"):
+        assert done_label(100, 100, kind) == 1 and done_label(110, 100, kind) == 1
+        assert done_label(99, 100, kind) == -1
+        assert done_label(100 - NOT_DONE_BEFORE - 1, 100, kind) == 0
+    demos = tmp_path / "demos"
+    record_demos(demos, ["pick up the can"], 1, image_every=8)
+    pool = demo_frames(demos)
+    success = Dataset(demos).record(0).num_steps - 11
+    assert list(pool.done) == [done_label(int(t), success, "pick") for t in pool.tick]
+    assert (pool.done == 1).any() and (pool.done == 0).any()
+    stale = dataclasses.replace(pool, done=np.full_like(pool.done, 1))
+    assert np.array_equal(relabel_done(stale, demos).done, pool.done)

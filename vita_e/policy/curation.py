@@ -17,6 +17,7 @@ question, noise). Everything is seeded; the data are regenerated, never committe
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import time
 from collections.abc import Callable
@@ -66,13 +67,15 @@ QUESTION_KINDS = {"see": 0.30, "is": 0.27, "two": 0.16, "doing": 0.11, "pickable
                   "self": 0.10, "check": 0.02}
 # utterances with a typo or a recognition slip in one content word (vita_e.slips)
 SLIP_SHARE = 0.1
-# ticks before the success predicate fires from which a frame counts as done. 0: only frames
-# at or after success. The runtime ends a task on its end_confirmations-th consecutive [END]
-# check, and with frames up to 10 (pick) / 5 (place) ticks early labelled done that [END]
-# came 1-4 ticks before the simulator's success (`vita-e eval completion`); the frames in
-# between stay unused, as do those up to NOT_DONE_BEFORE ticks before
+# ticks before the success predicate fires from which a frame counts as done (0: only at or
+# after success), and before which it counts as not done; the frames between are too close
+# to call and not used. With frames up to 10 (pick) / 5 (place) ticks early labelled done
+# and the 30 ticks before that unused, the runtime's fourth consecutive [END] check came 1-4
+# ticks before the simulator's success, and [END]s to check-ins up to seconds early
+# (`vita-e eval completion`): nothing had taught the decoder that an almost finished scene
+# is not a finished one
 DONE_MARGIN = {"pick": 0, "place": 0}
-NOT_DONE_BEFORE = 30
+NOT_DONE_BEFORE = 3
 # how often each task is asked for (the two evaluated tasks more than the others)
 TASK_WEIGHTS = [0.35 if t in ("pick up the can", "put the toy in the basket") else 0.15
                 for t in TASKS]  # frames more than this many ticks before success look not done
@@ -167,6 +170,36 @@ def render_scenes(count: int, seed: int, progress: Callable[[int], None] | None 
                      seed=np.asarray(seeds, np.int64))
 
 
+def done_label(tick: int, success_tick: int, kind: str) -> int:
+    """1: the frame shows the task done; 0: not done; -1: too close to call (not used)."""
+    if tick >= success_tick - DONE_MARGIN[kind]:
+        return 1
+    if tick < success_tick - NOT_DONE_BEFORE:
+        return 0
+    return -1
+
+
+def relabel_done(pool: ImagePool, demos: str | Path) -> ImagePool:
+    """The demo frames of a reused pool labelled by the current :func:`done_label` rule (the
+    rule may have changed since the images were rendered; the success tick of each episode
+    is in the demonstrations' records)."""
+    from vita_e.robot.dataset import Dataset
+
+    ds = Dataset(demos)
+    success = {}
+    for i in range(len(ds)):
+        rec = ds.record(i)
+        success[rec.index] = (rec.num_steps - 11, TASKS[rec.task].kind) if rec.task in TASKS else None
+    done = pool.done.copy()
+    for k in np.nonzero(pool.task > 0)[0]:
+        known = success.get(int(pool.episode[k]))
+        if known is None:
+            raise InputError(f"--reuse-images: demo episode {int(pool.episode[k])} of the images "
+                             f"is not in {demos}")
+        done[k] = done_label(int(pool.tick[k]), *known)
+    return dataclasses.replace(pool, done=done)
+
+
 def demo_frames(demos: str | Path, max_episodes: int | None = None,
                 progress: Callable[[int], None] | None = None) -> ImagePool:
     """Every recorded image of the demonstrations, labelled done / not done / in between."""
@@ -194,12 +227,7 @@ def demo_frames(demos: str | Path, max_episodes: int | None = None,
         frames = arr["image_front"]
         for k, row in enumerate(arr["image_tick"]):
             t = int(row)
-            if t >= success_tick - DONE_MARGIN[task.kind]:
-                done = 1
-            elif t < success_tick - NOT_DONE_BEFORE:
-                done = 0
-            else:
-                done = -1
+            done = done_label(t, success_tick, task.kind)
             q, m = q0.copy(), m0.copy()
             for name in ("can", "toy", "block", "cup"):
                 i = OBJECTS.index(name)
@@ -461,8 +489,11 @@ def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     if reuse_images and (out / "images.npz").is_file():
-        pool = ImagePool.load(out / "images.npz")
-        log(f"reusing {out / 'images.npz'}")
+        stored = ImagePool.load(out / "images.npz")
+        pool = relabel_done(stored, demos)
+        log(f"reusing {out / 'images.npz'} (done labels by the current rule)")
+        if not np.array_equal(pool.done, stored.done):
+            pool.save(out / "images.npz")  # the vision pre-training reads them from there
     else:
         bar = Progress(scenes, "render scenes")
         scene_pool = render_scenes(scenes, seed, progress=bar.update)
