@@ -46,9 +46,9 @@ def test_an_end_before_the_success_is_premature(robot) -> None:
     task = get_task("pick up the can")
     e = run_completion_episode(robot, task, 100000, FakeAlwaysDone(), None)
     assert e.success_tick is not None  # the scripted expert still finishes: [END] is judged against it
-    assert e.silent_premature and e.spoken_premature
-    assert e.silent_end_tick is not None and e.silent_end_tick < e.success_tick
-    assert e.silent_end_answers_before_success == e.silent_checks_before_success > 0
+    assert e.silent.premature and e.spoken.premature
+    assert e.silent.end_tick is not None and e.silent.end_tick < e.success_tick
+    assert e.silent.end_answers_before_success == e.silent.checks_before_success > 0
     s = summarise([e], robot.config.control_hz, 3.0)
     assert s["silent"]["premature"] == [1, 1] and s["silent"]["delay_s_median"] is None
 
@@ -57,10 +57,10 @@ def test_an_end_once_done_is_on_time_with_its_delay(robot) -> None:
     task = get_task("pick up the can")
     e = run_completion_episode(robot, task, 100001, FakeOracle(robot, task), None, confirmations=4)
     assert e.success_tick is not None
-    assert not e.silent_premature and not e.spoken_premature
-    assert e.silent_end_answers_before_success == 0 and e.spoken_end_answers_before_success == 0
+    assert not e.silent.premature and not e.spoken.premature
+    assert e.silent.end_answers_before_success == 0 and e.spoken.end_answers_before_success == 0
     # four consecutive checks, three ticks apart, after the success: at least 9 ticks late
-    assert e.silent_end_tick is not None and 9 <= e.silent_end_tick - e.success_tick <= 15
+    assert e.silent.end_tick is not None and 9 <= e.silent.end_tick - e.success_tick <= 15
     s = summarise([e], robot.config.control_hz, 3.0)
     assert s["silent"]["premature"] == [0, 1] and s["silent"]["missed"] == [0, 1]
-    assert s["silent"]["delay_s_median"] == pytest.approx((e.silent_end_tick - e.success_tick) / 20)
+    assert s["silent"]["delay_s_median"] == pytest.approx((e.silent.end_tick - e.success_tick) / 20)

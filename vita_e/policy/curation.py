@@ -23,6 +23,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -30,6 +31,7 @@ from vita_e.errors import InputError
 from vita_e.policy.phrasing import UtteranceGenerator, family_is_heldout
 from vita_e.policy.responses import target_text
 from vita_e.policy.vision import OBJECTS, downsample, pose_targets
+from vita_e.robot.demos import EXTRA_TICKS
 from vita_e.robot.scene import (
     CAN_HALF_HEIGHT,
     CATALOGUE,
@@ -170,6 +172,12 @@ def render_scenes(count: int, seed: int, progress: Callable[[int], None] | None 
                      seed=np.asarray(seeds, np.int64))
 
 
+def success_tick_of(rec: Any) -> int:
+    """The tick a recorded successful demonstration's success predicate fired: recording
+    goes on ``EXTRA_TICKS`` ticks after it."""
+    return int(rec.num_steps) - EXTRA_TICKS - 1
+
+
 def done_label(tick: int, success_tick: int, kind: str) -> int:
     """1: the frame shows the task done; 0: not done; -1: too close to call (not used)."""
     if tick >= success_tick - DONE_MARGIN[kind]:
@@ -189,7 +197,7 @@ def relabel_done(pool: ImagePool, demos: str | Path) -> ImagePool:
     success = {}
     for i in range(len(ds)):
         rec = ds.record(i)
-        success[rec.index] = (rec.num_steps - 11, TASKS[rec.task].kind) if rec.task in TASKS else None
+        success[rec.index] = (success_tick_of(rec), TASKS[rec.task].kind) if rec.task in TASKS else None
     done = pool.done.copy()
     for k in np.nonzero(pool.task > 0)[0]:
         known = success.get(int(pool.episode[k]))
@@ -223,7 +231,7 @@ def demo_frames(demos: str | Path, max_episodes: int | None = None,
                 adr += 7
         grasp = np.nonzero(arr["action"][:, 7] > 0.5)[0]
         grasp_tick = int(grasp[0]) if len(grasp) else rec.num_steps
-        success_tick = rec.num_steps - 11
+        success_tick = success_tick_of(rec)
         frames = arr["image_front"]
         for k, row in enumerate(arr["image_tick"]):
             t = int(row)
@@ -522,33 +530,25 @@ def build_controller_data(demos: str | Path, out: str | Path, *, scenes: int = 2
 
 def _encode_texts(texts: list[str], previous: Path | None, log: Callable[[str], None]
                   ) -> tuple[np.ndarray, np.ndarray]:
-    """MiniLM token states of ``texts``. With ``previous`` (a dataset folder being remade),
-    the states of texts it already holds are taken from its examples.npz: the frozen
+    """MiniLM token states of ``texts`` (distinct). With ``previous`` (a dataset folder being
+    remade), the states of texts it already holds are taken from its examples.npz: the frozen
     encoder gives the same states for the same text, and encoding is most of a remake."""
     from vita_e.policy.text_encoder import shared_text_encoder
 
-    known: dict[str, int] = {}
-    old_states = old_mask = None
-    if previous is not None and (previous / "examples.npz").is_file():
-        old = np.load(previous / "examples.npz")
-        old_states, old_mask = old["text_states"], old["text_mask"]
-        old_texts = json.loads((previous / "examples.json").read_text())["texts"]
-        known = {t: i for i, t in enumerate(old_texts)}
-    new = [t for t in texts if t not in known]
-    if known:
-        log(f"text states: {len(texts) - len(new)} reused, {len(new)} to encode")
-    states, mask = shared_text_encoder().encode(new) if new else (None, None)
-    if not known:
-        return states, mask  # type: ignore[return-value]
-    assert old_states is not None and old_mask is not None
-    width = max(old_states.shape[1], states.shape[1] if states is not None else 0)
-    out_s = np.zeros((len(texts), width, old_states.shape[2]), old_states.dtype)
-    out_m = np.zeros((len(texts), width), old_mask.dtype)
-    fresh = {t: i for i, t in enumerate(new)}
-    for i, t in enumerate(texts):
-        src_s, src_m, j = ((old_states, old_mask, known[t]) if t in known
-                           else (states, mask, fresh[t]))
-        out_s[i, :src_s.shape[1]], out_m[i, :src_m.shape[1]] = src_s[j], src_m[j]
+    if previous is None or not (previous / "examples.npz").is_file():
+        return shared_text_encoder().encode(texts)
+    old_texts = json.loads((previous / "examples.json").read_text())["texts"]
+    known = {t: i for i, t in enumerate(old_texts)}
+    reused = np.array([t in known for t in texts], dtype=bool)
+    new = [t for t, r in zip(texts, reused, strict=True) if not r]
+    log(f"text states: {int(reused.sum())} reused, {len(new)} to encode")
+    states, mask = shared_text_encoder().encode(new)
+    out_s = np.empty((len(texts), *states.shape[1:]), states.dtype)
+    out_m = np.empty((len(texts), *mask.shape[1:]), mask.dtype)
+    out_s[~reused], out_m[~reused] = states, mask
+    rows = [known[t] for t, r in zip(texts, reused, strict=True) if r]
+    with np.load(previous / "examples.npz") as old:
+        out_s[reused], out_m[reused] = old["text_states"][rows], old["text_mask"][rows]
     return out_s, out_m
 
 

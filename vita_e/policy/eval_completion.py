@@ -31,7 +31,9 @@ from typing import Any
 
 import numpy as np
 
+from vita_e.fsm.control_language import parse
 from vita_e.intervals import wilson
+from vita_e.policy.protocols import ControllerInput
 
 # What a user says to check in; not the generator's wording (vita_e.policy.phrasing_addressed).
 CHECK_INS = ("are you done?", "is it finished?", "all done?", "how is it going?",
@@ -40,20 +42,45 @@ SPOKEN_EVERY = 3  # a spoken check-in at every third silent check (they cost a d
 
 
 @dataclass(frozen=True)
-class CompletionEpisode:
-    """One episode: ticks are control ticks from the start of the task (None: never)."""
+class FormRecord:
+    """How one form of the check ([END] to the silent check, or to a spoken check-in) went in
+    an episode. Ticks are control ticks from the start of the task (None: never)."""
 
+    end_tick: int | None  # the check whose [END] ended the task (silent) or said it is done
+    premature: bool  # that [END] came before the success (or with no success at all)
+    end_answers_before_success: int  # single [END] answers before the success
+    checks_before_success: int
+
+
+@dataclass(frozen=True)
+class CompletionEpisode:
     task: str
     seed: int
     success_tick: int | None
-    silent_end_tick: int | None  # the check that completed the confirmations
-    silent_premature: bool
-    silent_end_answers_before_success: int  # single [END] checks before success
-    silent_checks_before_success: int
-    spoken_first_end_tick: int | None
-    spoken_premature: bool
-    spoken_end_answers_before_success: int
-    spoken_checks_before_success: int
+    silent: FormRecord
+    spoken: FormRecord
+
+
+class _FormJudge:
+    """Counts one form's answers; ``needed`` consecutive [END]s are the [END] that counts
+    (the runtime's confirmations for the silent check, 1 for a check-in)."""
+
+    def __init__(self, needed: int) -> None:
+        self.needed = needed
+        self.votes = self.early_answers = self.early_checks = 0
+        self.end_tick: int | None = None
+
+    def answer(self, said_end: bool, tick: int, succeeded: bool) -> None:
+        if not succeeded:
+            self.early_checks += 1
+            self.early_answers += said_end
+        self.votes = self.votes + 1 if said_end else 0
+        if self.votes >= self.needed:
+            self.end_tick = tick
+
+    def record(self, success: int | None) -> FormRecord:
+        premature = self.end_tick is not None and (success is None or self.end_tick < success)
+        return FormRecord(self.end_tick, premature, self.early_answers, self.early_checks)
 
 
 class _ScriptedDrive:
@@ -71,9 +98,6 @@ class _ScriptedDrive:
 
 def _said_end(controller: Any, image: np.ndarray, text: str, task: str,
               reference: np.ndarray) -> bool:
-    from vita_e.fsm.control_language import parse
-    from vita_e.policy.protocols import ControllerInput
-
     out = controller.generate(ControllerInput(image, text, task, reference=reference))
     return parse(out).decision == "end"
 
@@ -94,9 +118,7 @@ def run_completion_episode(robot: Any, task: Any, seed: int, controller: Any, ex
     monitor = task.monitor()
     hz = robot.config.control_hz
     success: int | None = None
-    votes = 0
-    silent_end = spoken_end = None
-    silent_before = spoken_before = silent_checks = spoken_checks = 0
+    silent, spoken = _FormJudge(confirmations), _FormJudge(1)
     checks = 0
     try:
         for tick in range(int(max_seconds * hz)):
@@ -106,50 +128,36 @@ def run_completion_episode(robot: Any, task: Any, seed: int, controller: Any, ex
             if tick % REPLAN_TICKS == 0:
                 image = robot.observe(render=True).images["front"]
                 checks += 1
-                if silent_end is None:
-                    end = _said_end(controller, image, "", task.instruction, reference)
-                    votes = votes + 1 if end else 0
-                    if success is None:
-                        silent_checks += 1
-                        silent_before += end
-                    if votes >= confirmations:
-                        silent_end = tick
-                if spoken_end is None and checks % SPOKEN_EVERY == 0:
+                if silent.end_tick is None:
+                    silent.answer(_said_end(controller, image, "", task.instruction, reference),
+                                  tick, success is not None)
+                if spoken.end_tick is None and checks % SPOKEN_EVERY == 0:
                     text = CHECK_INS[(checks // SPOKEN_EVERY) % len(CHECK_INS)]
-                    end = _said_end(controller, image, text, task.instruction, reference)
-                    if success is None:
-                        spoken_checks += 1
-                        spoken_before += end
-                    if end:
-                        spoken_end = tick
+                    spoken.answer(_said_end(controller, image, text, task.instruction, reference),
+                                  tick, success is not None)
             # the arm keeps going after an [END] until the success tick is known: that is what
             # an [END] is judged against
-            decided = silent_end is not None and spoken_end is not None
+            decided = silent.end_tick is not None and spoken.end_tick is not None
             if success is not None and (decided or tick - success > after_s * hz):
                 break
     finally:
         robot.end_task()
-    return CompletionEpisode(
-        task.name, seed, success, silent_end,
-        silent_end is not None and (success is None or silent_end < success),
-        silent_before, silent_checks, spoken_end,
-        spoken_end is not None and (success is None or spoken_end < success),
-        spoken_before, spoken_checks)
+    return CompletionEpisode(task.name, seed, success, silent.record(success), spoken.record(success))
 
 
 def summarise(episodes: Sequence[CompletionEpisode], hz: float, after_s: float) -> dict[str, Any]:
     """Premature, missed and delay for both forms, with counts and Wilson intervals."""
     out: dict[str, Any] = {"episodes": len(episodes),
                            "successes": sum(e.success_tick is not None for e in episodes)}
+    done = [e for e in episodes if e.success_tick is not None]
     for form in ("silent", "spoken"):
-        end_of = (lambda e: e.silent_end_tick) if form == "silent" else (lambda e: e.spoken_first_end_tick)
-        premature = sum(getattr(e, f"{form}_premature") for e in episodes)
-        done = [e for e in episodes if e.success_tick is not None]
-        delays = [(end_of(e) - e.success_tick) / hz for e in done
-                  if end_of(e) is not None and end_of(e) >= e.success_tick]
-        missed = len(done) - len(delays) - sum(getattr(e, f"{form}_premature") for e in done)
-        answers = sum(getattr(e, f"{form}_end_answers_before_success") for e in episodes)
-        asked = sum(getattr(e, f"{form}_checks_before_success") for e in episodes)
+        records = [getattr(e, form) for e in episodes]
+        premature = sum(r.premature for r in records)
+        delays = [(getattr(e, form).end_tick - e.success_tick) / hz for e in done
+                  if not getattr(e, form).premature and getattr(e, form).end_tick is not None]
+        missed = sum(getattr(e, form).end_tick is None for e in done)
+        answers = sum(r.end_answers_before_success for r in records)
+        asked = sum(r.checks_before_success for r in records)
         out[form] = {
             "premature": [premature, len(episodes)],
             "premature_ci95": [round(x, 4) for x in wilson(premature, len(episodes))],
@@ -188,7 +196,7 @@ def evaluate_completion(tasks: Sequence[str], trials: int, *, seed: int = 100000
                 episodes.append(run_completion_episode(robot, task, seed + k, ctrl, exp,
                                                        confirmations=confirmations, after_s=after_s))
                 done += 1
-                on_time += not episodes[-1].silent_premature and not episodes[-1].spoken_premature
+                on_time += not episodes[-1].silent.premature and not episodes[-1].spoken.premature
                 if bar is not None:
                     bar.update(done, right=on_time)  # episodes with no premature [END]
             result["tasks"][task.name] = {**summarise(episodes, robot.config.control_hz, after_s),

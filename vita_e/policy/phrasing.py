@@ -32,6 +32,7 @@ from vita_e.policy.phrasing_addressed import (
     SELF_FAMILIES,
     TASK_PAIRS,
 )
+from vita_e.robot.tasks import TASKS
 
 # ---- vocabulary of the scene -------------------------------------------------
 NOUNS: dict[str, tuple[str, ...]] = {
@@ -1027,12 +1028,10 @@ def _to_me(give: str) -> bool:
         "throw" not in give
 
 
-def _task_objects(task: str) -> tuple[str, str | None]:
-    """The object a task moves and its receptacle (None for a pick-up)."""
-    for o, t in TASK_OF_PICK.items():
-        if t == task:
-            return o, None
-    return next(k for k, t in TASK_OF_PUT.items() if t == task)
+
+
+_SELF_LINES = tuple((fam, lines) for fam, _, lines in SELF_FAMILIES)  # as _families takes them
+_SELF_INTENT = {fam: intent for fam, intent, _ in SELF_FAMILIES}
 
 
 def family_is_heldout(family: str, fraction: float = 0.2) -> bool:
@@ -1243,7 +1242,7 @@ class UtteranceGenerator:
         """A check-in on the running ``task``: "are you done?" (``check_done``) or "how's it
         going?" (``check_progress``). Whether the answer is [END] is the scene's to say."""
         r = self.rng
-        obj, tgt = _task_objects(task)
+        obj, tgt = TASKS[task].obj, TASKS[task].target
         done_fams = CHECK_DONE_FAMILIES + (CHECK_DONE_PICK if tgt is None else CHECK_DONE_PLACE)
         if r.random() < 0.65:
             fams, intent = self._families(done_fams), "check_done"
@@ -1266,15 +1265,14 @@ class UtteranceGenerator:
     def about_robot(self) -> Utterance:
         """A question or remark addressed to the robot itself: its name, how it is, thanks."""
         r = self.rng
-        intent_of = {fam: intent for fam, intent, _ in SELF_FAMILIES}
-        fams = self._families([(fam, lines) for fam, _, lines in SELF_FAMILIES])
+        fams = self._families(_SELF_LINES)
         fam, lines = fams[int(r.integers(len(fams)))]
         text = _pick(r, ROBOT_PRE) + _pick(r, lines)  # type: ignore[arg-type]
-        question = intent_of[fam].startswith("question")
+        question = _SELF_INTENT[fam].startswith("question")
         text = text + "?" if question and r.random() < 0.6 else _punctuate(r, text, question)
         if r.random() < 0.2:
             text = text.upper() if r.random() < 0.3 else text.capitalize()
-        return Utterance(" ".join(text.split()), intent_of[fam], fam)
+        return Utterance(" ".join(text.split()), _SELF_INTENT[fam], fam)
 
     def misplaced(self) -> Utterance:
         """Known objects in a relation no task has ("put the basket inside the can")."""
