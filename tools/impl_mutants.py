@@ -46,6 +46,7 @@ import contextlib
 import copy
 import dataclasses
 import hashlib
+import importlib.util
 import json
 import os
 import random
@@ -68,6 +69,19 @@ from typing import Any
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def _load_sibling(name: str) -> Any:
+    """A module beside this file (tools/ is not a package; the tests load this file by path)."""
+    spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault(name, module)
+    spec.loader.exec_module(module)
+    return sys.modules[name]
+
+
+impl_coverage = _load_sibling("impl_coverage")
 PACKAGE = "vita_e"
 MODULES: dict[str, str] = {  # short name -> path relative to ROOT
     name: f"vita_e/fsm/{name}.py"
@@ -76,6 +90,7 @@ MODULES: dict[str, str] = {  # short name -> path relative to ROOT
 }
 EQUIVALENTS_PATH = ROOT / "tools" / "equivalent_impl_mutants.yaml"
 DEFAULT_OUT = "runs/impl_mutants.jsonl"
+DEFAULT_COVERAGE_MAP = "runs/impl_coverage.json"
 DEFAULT_TIMEOUT_S = 600.0
 
 # ---- the suite ------------------------------------------------------------------------------
@@ -522,6 +537,7 @@ class Result:
     detail: str | None = None
     seconds: float = 0.0
     source_sha: str = ""
+    test_files: int | None = None  # test files stage 1 ran (--by-coverage); None: the whole stage
 
     def to_json(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -622,16 +638,27 @@ def discover_fast_suite(root: Path = ROOT) -> list[str]:
     return sorted(files, key=lambda f: (rank(f), f))
 
 
-def fast_stage_args(root: Path = ROOT, seconds: dict[str, float] | None = None) -> list[str]:
-    """Stage 1's arguments; with ``seconds`` (file -> measured time), the quickest files first."""
-    args = discover_fast_suite(root)
+def fast_stage_files(root: Path = ROOT, seconds: dict[str, float] | None = None) -> list[str]:
+    """Stage 1's test files; with ``seconds`` (file -> measured time), the quickest first."""
+    files = discover_fast_suite(root)
     if seconds:
         known = max(seconds.values(), default=0.0)
-        args = sorted(args, key=lambda f: seconds.get(f, known))  # stable: ties keep their order
-    for node in SLOW_TESTS:
-        if node.split("::")[0] in args:
+        files = sorted(files, key=lambda f: seconds.get(f, known))  # stable: ties keep their order
+    return files
+
+
+def with_deselects(files: Sequence[str], extra: Sequence[str] = ()) -> list[str]:
+    """Test files as pytest arguments, the slow tests among them (and ``extra``) deselected."""
+    args = list(files)
+    for node in [*SLOW_TESTS, *extra]:
+        if node.split("::")[0] in files:
             args += ["--deselect", node]
     return args
+
+
+def fast_stage_args(root: Path = ROOT, seconds: dict[str, float] | None = None) -> list[str]:
+    """Stage 1's arguments; with ``seconds`` (file -> measured time), the quickest files first."""
+    return with_deselects(fast_stage_files(root, seconds))
 
 
 @dataclass
@@ -642,6 +669,11 @@ class Plan:
     verify: bool = True
     deep: bool = False
     timeout: float = DEFAULT_TIMEOUT_S
+    # --by-coverage: stage 1 runs only the files (of ``files``, in that order) that execute the
+    # mutant's code, with ``deselect`` applied; None: ``pytest_args`` for every mutant
+    coverage: Any = None  # impl_coverage.CoverageMap
+    files: list[str] = dataclasses.field(default_factory=list)
+    deselect: list[str] = dataclasses.field(default_factory=list)
 
 
 class _Timeout(Exception):
@@ -727,10 +759,14 @@ class Runner:
         env.pop("HYPOTHESIS_PROFILE", None)
         return env
 
-    def _stages(self) -> list[tuple[str, list[str]]]:
+    def _stages(self, files: list[str] | None = None) -> list[tuple[str, list[str]]]:
+        """The stages; ``files``: stage 1's test files for this mutant (None: the plan's
+        arguments; an empty list: no test file reaches the mutant, stage 1 is left out)."""
         py = sys.executable
-        stages = [("pytest", [py, "-m", "pytest", *PYTEST_BASE, "-p", "_impl_mutant_guard",
-                              *self.plan.pytest_args])]
+        stages = []
+        if files is None or files:
+            args = self.plan.pytest_args if files is None else with_deselects(files, self.plan.deselect)
+            stages.append(("pytest", [py, "-m", "pytest", *PYTEST_BASE, "-p", "_impl_mutant_guard", *args]))
         if self.plan.verify:
             stages.append(("verify", [py, "-m", "_impl_mutant_guard", "verify"]))
         if self.plan.deep:
@@ -738,15 +774,25 @@ class Runner:
                                     *SLOW_TESTS]))
         return stages
 
-    def run_source(self, mutant: Mutant, data: bytes, slot: Slot) -> Result:
-        """Run the suite with ``data`` as the mutant's module in ``slot``."""
+    def files_for(self, mutant: Mutant, source: bytes) -> list[str] | None:
+        """Stage 1's files for this mutant of ``source`` (the unmutated module): with
+        --by-coverage the ones that execute its code; None: the whole stage."""
+        if self.plan.coverage is None:
+            return None
+        return self.plan.coverage.files_for(mutant.module, source, mutant.start, mutant.end,
+                                            self.plan.files, ROOT)
+
+    def run_source(self, mutant: Mutant, data: bytes, slot: Slot, files: list[str] | None = None) -> Result:
+        """Run the suite with ``data`` as the mutant's module in ``slot`` (``files``: see
+        :meth:`_stages`)."""
         t0 = time.monotonic()
         deadline = t0 + self.plan.timeout
         slot.sync()
         slot.write(mutant.module, data)
         env = self._env(slot, mutant.module, data)
+        n_files = None if files is None else len(files)
         try:
-            for stage, cmd in self._stages():
+            for stage, cmd in self._stages(files):
                 rc, out = _run(cmd, env, deadline, self._procs, self._lock)
                 self.last_output[stage] = out
                 if rc == GUARD_RC and "impl-mutants guard" in out:
@@ -760,11 +806,12 @@ class Runner:
                                    seconds=time.monotonic() - t0)
                 by, detail = _verify_kill(out, rc) if stage == "verify" else _pytest_kill(out, rc)
                 return _result(mutant, "killed", stage=stage, killed_by=by, detail=detail or None,
-                               seconds=time.monotonic() - t0)
+                               seconds=time.monotonic() - t0, test_files=n_files)
         except _Timeout:
             return _result(mutant, "timeout", stage="timeout", killed_by="timeout",
-                           detail=f"ran past {self.plan.timeout:.0f} s", seconds=time.monotonic() - t0)
-        return _result(mutant, "survived", seconds=time.monotonic() - t0)
+                           detail=f"ran past {self.plan.timeout:.0f} s", seconds=time.monotonic() - t0,
+                           test_files=n_files)
+        return _result(mutant, "survived", seconds=time.monotonic() - t0, test_files=n_files)
 
     def run(self, mutant: Mutant) -> Result:
         """Regenerate the mutant from the module as it is now, then run it."""
@@ -777,10 +824,11 @@ class Runner:
         problem = compiles(current, source)
         if problem:
             return _result(current, "compile_error", detail=problem)
+        files = self.files_for(current, source)
         with self._lock:
             slot = self._free.pop()
         try:
-            return self.run_source(current, current.apply(source), slot)
+            return self.run_source(current, current.apply(source), slot, files)
         finally:
             with self._lock:
                 self._free.append(slot)
@@ -789,12 +837,13 @@ class Runner:
 # ================================================================================ reports ===
 def format_line(r: Result) -> str:
     where = f"{r.id}  (L{r.line}: {r.description})"
+    files = "" if r.test_files is None else f", {r.test_files} test file(s) reach it"
     if r.status == "killed":
-        return f"KILLED     {where}  by {r.killed_by} [{r.stage}] in {r.seconds:.1f}s"
+        return f"KILLED     {where}  by {r.killed_by} [{r.stage}] in {r.seconds:.1f}s{files}"
     if r.status == "timeout":
-        return f"TIMEOUT    {where}  after {r.seconds:.1f}s"
+        return f"TIMEOUT    {where}  after {r.seconds:.1f}s{files}"
     if r.status == "survived":
-        return f"SURVIVED   {where}  in {r.seconds:.1f}s"
+        return f"SURVIVED   {where}  in {r.seconds:.1f}s{files}"
     if r.status == "equivalent":
         return f"EQUIVALENT {where}  ({r.detail})"
     if r.status == "compile_error":
@@ -951,6 +1000,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise ToolError("no mutant matches the selection")
     pytest_args = stage_one_args(args)
     plan = Plan(pytest_args, verify=not args.no_verify, deep=args.deep, timeout=args.timeout)
+    if getattr(args, "coverage", None) is not None:
+        plan.coverage = args.coverage
+        plan.files = fast_stage_files(seconds=getattr(args, "file_seconds", None) or args.coverage.seconds)
+        plan.deselect = list(args.deselect)
     out_path = Path(args.out) if Path(args.out).is_absolute() else ROOT / args.out
     previous = _load_previous(out_path) if args.resume else {}
     results: list[Result] = [previous[m.id] for m in mutants if m.id in previous]
@@ -960,8 +1013,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         out_file = out_path.open("a" if args.resume else "w", encoding="utf-8")
     except OSError as exc:
         raise ToolError(f"--out {args.out}: cannot write ({exc.strerror or type(exc).__name__})") from None
+    stage_one = ("the test files that execute the mutated code (--by-coverage), of: " + " ".join(plan.files)
+                 if plan.coverage is not None else " ".join(pytest_args))
     print(f"# {len(mutants)} mutants selected ({len(results)} already in {_rel(out_path)}, {len(todo)} to run); "
-          f"stage 1: pytest {' '.join(pytest_args)}" + ("; stage 2: vita-e verify" if plan.verify else "")
+          f"stage 1: pytest {stage_one}" + ("; stage 2: vita-e verify" if plan.verify else "")
           + ("; stage 3: slow tests" if plan.deep else ""), flush=True)
     runner = Runner(plan, args.jobs)
     lock = threading.Lock()
@@ -1068,6 +1123,58 @@ def check_baseline(args: argparse.Namespace) -> None:
               "a mutant only counts as hanging when it runs far past the unmutated suite", flush=True)
 
 
+def coverage_map(args: argparse.Namespace, rebuild: bool = False) -> Any:
+    """The coverage map of stage 1 at --coverage-map, built (and saved) when it is missing, does
+    not match the modules to mutate or the test files, or ``rebuild``."""
+    path = Path(args.coverage_map) if Path(args.coverage_map).is_absolute() else ROOT / args.coverage_map
+    files = discover_fast_suite()
+    modules = {short: read_module(short) for short in MODULES}
+    cmap = None if rebuild else impl_coverage.load(path)
+    if cmap is not None:
+        stale = cmap.stale_modules({m: modules[m] for m in _modules(args.module)})
+        changed = [f for f in files if cmap.changed(f, ROOT)]
+        if not stale and not changed:
+            print(f"# coverage map: {_rel(path)} (matches the modules and test files)", flush=True)
+            return cmap
+        why = (f"changed since it was made: {', '.join(stale + changed)}")
+        print(f"# coverage map: {_rel(path)} {why}; rebuilding", flush=True)
+    runner = Runner(Plan([]), jobs=1)
+    try:
+        slot = runner._free[0]
+        slot.sync()
+        short = next(iter(MODULES))
+        env = runner._env(slot, short, modules[short])
+        py = sys.executable
+
+        def pytest_cmd(test_file: str) -> list[str]:
+            return [py, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-p", "_impl_mutant_guard",
+                    *with_deselects([test_file], args.deselect)]
+
+        t0 = time.monotonic()
+        print(f"# coverage map: running {len(files)} test files under coverage, each on its own "
+              f"({args.jobs} at a time) ...", flush=True)
+        try:
+            cmap = impl_coverage.build(slot.dir, MODULES, files, pytest_cmd, env, ROOT,
+                                       runner._base / "coverage", jobs=args.jobs,
+                                       progress=lambda line: print(line, flush=True))
+        except (RuntimeError, subprocess.TimeoutExpired) as exc:
+            raise ToolError(f"coverage map: {exc}") from None
+    finally:
+        runner.close()
+    impl_coverage.save(cmap, path)
+    print(f"# coverage map: {_rel(path)} written in {time.monotonic() - t0:.0f}s", flush=True)
+    return cmap
+
+
+def cmd_coverage_map(args: argparse.Namespace) -> int:
+    cmap = coverage_map(args, rebuild=True)
+    for short, lines in cmap.modules.items():
+        reached = sum(1 for n in lines.statements if lines.runs.get(n))
+        print(f"{short:<17}{len(lines.statements):>6} statements, {reached:>5} executed by a test file, "
+              f"{len(lines.statements) - reached:>4} by none")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="impl_mutants", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -1103,7 +1210,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also run the mutants listed as equivalent (killed ones are reported KILLED)")
     p.add_argument("--skip-baseline", action="store_true",
                    help="do not first check that the suite passes on the unmutated code")
+    p.add_argument("--by-coverage", action="store_true",
+                   help="stage 1 runs only the test files that execute the mutated code, from the "
+                        "coverage map (built first when missing or out of date); not with --pytest-args")
+    p.add_argument("--coverage-map", default=DEFAULT_COVERAGE_MAP,
+                   help=f"where the coverage map is kept (default {DEFAULT_COVERAGE_MAP})")
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("coverage-map", help="(re)build the map of which test files execute each line")
+    p.add_argument("--coverage-map", default=DEFAULT_COVERAGE_MAP,
+                   help=f"where to write it (default {DEFAULT_COVERAGE_MAP})")
+    p.add_argument("--jobs", type=int, default=1, help="test files mapped at the same time (default 1)")
+    p.add_argument("--deselect", action="append", default=[], metavar="NODE",
+                   help="leave this test out (repeatable), as for run")
+    p.set_defaults(func=cmd_coverage_map, module=None)
     return parser
 
 
@@ -1117,9 +1237,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             args.selected = select(args)[0]
             if not args.selected:
                 raise ToolError("no mutant matches the selection")
+            if args.by_coverage and args.pytest_args is not None:
+                raise ToolError("--by-coverage selects from the default stage 1: leave out --pytest-args")
             check_collects(args)
             if not args.skip_baseline:
                 check_baseline(args)
+            args.coverage = coverage_map(args) if args.by_coverage else None
         return int(args.func(args) or 0)
     except ToolError as exc:
         print(f"impl_mutants: error: {exc}", file=sys.stderr)

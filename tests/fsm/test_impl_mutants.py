@@ -267,3 +267,136 @@ def test_the_killing_test_is_named_even_with_spaces_in_its_id():
                                       "AssertionError: x - y")
     assert im._pytest_kill("ERROR tests/fsm/test_a.py - NameError: y\n", 2)[0] == \
         "collection error in tests/fsm/test_a.py"
+
+
+# ---- --by-coverage: which test files a mutant runs ------------------------------------------
+_TOY = '''\
+import multiprocessing
+
+LIMIT = 3
+
+
+def direct(x):
+    return x + 1
+
+
+def in_subprocess(x):
+    return x * 2
+
+
+def in_fork(x):
+    return x - 1
+
+
+def never_called(x):
+    return (x +
+            LIMIT)
+'''
+
+_TOY_TESTS = {
+    "test_direct.py": "from vita_e.fsm import toy\n\ndef test_it():\n    assert toy.direct(1) == 2\n",
+    "test_subprocess.py": (
+        "import subprocess, sys\n\n"
+        "def test_it():\n"
+        "    code = 'from vita_e.fsm import toy; assert toy.in_subprocess(2) == 4'\n"
+        "    subprocess.run([sys.executable, '-c', code], check=True)\n"),
+    "test_fork.py": (
+        "import multiprocessing\nfrom vita_e.fsm import toy\n\n"
+        "def _child(q):\n    q.put(toy.in_fork(5))\n\n"
+        "def test_it():\n"
+        "    ctx = multiprocessing.get_context('fork')\n"
+        "    q = ctx.Queue()\n    p = ctx.Process(target=_child, args=(q,))\n"
+        "    p.start()\n    assert q.get(timeout=60) == 4\n    p.join(timeout=60)\n"
+        "    assert p.exitcode == 0\n"),
+}
+
+
+@pytest.fixture(scope="module")
+def toy_map(tmp_path_factory):
+    """A coverage map of three toy test files over a toy module: one calls it directly, one in
+    a subprocess, one in a forked child (as the checker's workers are)."""
+    import os
+    import subprocess as sp
+
+    root = tmp_path_factory.mktemp("toy")
+    (root / "vita_e" / "fsm").mkdir(parents=True)
+    (root / "vita_e" / "__init__.py").write_text("")
+    (root / "vita_e" / "fsm" / "__init__.py").write_text("")
+    (root / "vita_e" / "fsm" / "toy.py").write_text(_TOY)
+    for name, text in _TOY_TESTS.items():
+        (root / name).write_text(text)
+    env = dict(os.environ, PYTHONPATH=str(root), PYTHONSAFEPATH="1", PYTHONDONTWRITEBYTECODE="1")
+
+    def cmd(test_file):
+        return [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", test_file]
+
+    cmap = im.impl_coverage.build(root, {"toy": "vita_e/fsm/toy.py"}, sorted(_TOY_TESTS), cmd, env, root,
+                                  root / "work", timeout=300)
+    assert not (root / "sitecustomize.py").exists()  # the map leaves no measuring behind
+    assert sp.run([sys.executable, "-c", "import sitecustomize"], env=env, capture_output=True).returncode != 0
+    return root, cmap
+
+
+def _span(source: bytes, text: bytes) -> tuple[int, int]:
+    start = source.index(text)
+    return start, start + len(text)
+
+
+def test_a_mutant_runs_only_the_test_files_that_execute_its_code(toy_map):
+    root, cmap = toy_map
+    source = (root / "vita_e/fsm/toy.py").read_bytes()
+    files = sorted(_TOY_TESTS)
+
+    def files_for(text: bytes):
+        return cmap.files_for("toy", source, *_span(source, text), files, root)
+
+    assert files_for(b"x + 1") == ["test_direct.py"]
+    assert files_for(b"x * 2") == ["test_subprocess.py"]  # measured in the subprocess
+    assert files_for(b"x - 1") == ["test_fork.py"]  # measured in the forked child
+    assert files_for(b"LIMIT = 3") == files  # import time: every file that imports the module
+    assert files_for(b"return (x +\n            LIMIT)") == []  # nothing executes it: stage 1 is left out
+    # a piece of a multi-line expression holds no statement of its own: the map cannot tell
+    assert files_for(b"LIMIT)") is None
+    # the module changed since it was mapped: every file runs
+    assert cmap.files_for("toy", source + b"\n", *_span(source, b"x + 1"), files, root) is None
+    assert cmap.stale_modules({"toy": source}) == [] and cmap.stale_modules({"toy": source + b"#"}) == ["toy"]
+
+
+def test_a_test_file_changed_since_the_map_runs_for_every_mutant(toy_map, tmp_path):
+    root, cmap = toy_map
+    source = (root / "vita_e/fsm/toy.py").read_bytes()
+    edited = tmp_path / "test_fork.py"
+    for name, text in _TOY_TESTS.items():
+        (tmp_path / name).write_text(text)
+    edited.write_text(_TOY_TESTS["test_fork.py"] + "\n# edited\n")
+    (tmp_path / "test_new.py").write_text("def test_new():\n    pass\n")
+    files = [*sorted(_TOY_TESTS), "test_new.py"]
+    got = cmap.files_for("toy", source, *_span(source, b"x + 1"), files, tmp_path)
+    assert got == ["test_direct.py", "test_fork.py", "test_new.py"]
+
+
+def test_the_coverage_map_round_trips_and_a_bad_one_is_rebuilt(toy_map, tmp_path):
+    _, cmap = toy_map
+    path = tmp_path / "map.json"
+    im.impl_coverage.save(cmap, path)
+    assert im.impl_coverage.load(path) == cmap
+    path.write_text("{not json")
+    assert im.impl_coverage.load(path) is None
+    path.write_text(json.dumps({**cmap.to_json(), "version": 0}))
+    assert im.impl_coverage.load(path) is None
+
+
+def test_by_coverage_stage_one_runs_the_selected_files_or_none(tmp_path):
+    plan = im.Plan(["tests/fsm"], verify=True, deselect=["tests/fsm/test_x.py::test_y"])
+    runner = im.Runner(plan)
+    try:
+        assert [s for s, _ in runner._stages([])] == ["verify"]
+        (stage, cmd), _ = runner._stages(["tests/fsm/test_verify_and_trace.py", "tests/fsm/test_x.py"])
+        first = cmd.index("tests/fsm/test_verify_and_trace.py")
+        assert stage == "pytest" and cmd[first:] == [
+            "tests/fsm/test_verify_and_trace.py", "tests/fsm/test_x.py",
+            *[a for node in im.SLOW_TESTS for a in ("--deselect", node)],
+            "--deselect", "tests/fsm/test_x.py::test_y"]
+        assert runner._stages(None)[0][1][-1] == "tests/fsm"
+    finally:
+        runner.close()
