@@ -36,3 +36,31 @@ robot_model:AbstractRobot.after_command:off_by_one:8b53510f: >-
 robot_model:AbstractRobot.at_tick:off_by_one:9fa5cdc6: >-
   The arm come to rest after a stop is still with rest_in -1 instead of 0: the same field, read
   only while stopping and set anew by the next stop or motion, as the entry above.
+
+# -- core: defences behind the spec's own transitions (tests/fsm/test_core_defences.py reaches
+#    the ones a parser bug can; these no input can) -------------------------------------------
+core:_Slot._end_turn:drop_stmt:f7b7166c: >-
+  `if self.turn is None: return` dropped: every trigger that ends a turn (hear, supersede,
+  abort, fail) fires only from thinking, and a thinking model always holds its turn
+  (start_turn sets it on entry, clear_turn runs only as its decision takes it out of thinking),
+  so the early return is never taken.
+core:Core._on_model_output:break_continue:aca90c7e: >-
+  `continue` -> `break` for a finished reply text of a turn no slot holds or will speak: such
+  an output is never live when its next piece arrives (_drop_dead_outputs keeps an output only
+  while its model's slot holds the turn or some slot's speech_turn is it, and only this model's
+  slot can hold it), so the branch is never taken.
+core:Core._on_model_output:drop_stmt:1b5a1175: >-
+  `continue` dropped, for the same branch as the `break` entry above: never taken, because an
+  output whose turn no slot holds or will speak is dropped at the end of every handle().
+core:Core._queue_decision:and_or:3f139a04: >-
+  `slot.turn != turn and slot.state != 'thinking'` instead of `or`, reached only with the
+  turn's output live: then the model's slot holds the turn (and is thinking: a slot holds a
+  turn only while thinking) or is to speak it (and is not thinking: starting a new turn drops
+  the speech of the old one), so both sides are always equal and `and` decides as `or`.
+core:Core._drain_errors:off_by_one:87925357: >-
+  The internal fault's arrival number 0 -> 1: an arrival number is read only by the e-stop's
+  latch and the reset_after_estop guard, neither of which a fault's reaction involves, and this
+  item is applied at once, never sorted among the queued ones.
+core:Core._drain_errors:off_by_one:3037c28b: >-
+  The internal fault's arrival number 0 -> -1: as for 0 -> 1, the number of an item applied at
+  once is read only by e-stop and reset reactions, and a fault is neither.

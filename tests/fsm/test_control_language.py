@@ -89,6 +89,7 @@ def test_malformed_cases_have_defined_results():
         "[INST] pick up": ("malformed", "pick up", None, ("inst_first",)),
         "[RES] a [INST] b": ("respond", "a", None, ("inst_without_act",)),
         "[HALT] stop [END] x": ("halt", "stop x", None, ("second_control_token",)),
+        "[ACT] ok [INST] pick up [INST] the can": ("act", "ok", "pick up the can", ("second_control_token",)),
         "[ACT] ok": ("act", "ok", None, ("act_without_inst",)),
         "[ACT] ok [INST]   ": ("act", "ok", None, ("empty_instruction",)),
         "um [RES] hi": ("respond", "hi", None, ("leading_text",)),

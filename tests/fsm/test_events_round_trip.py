@@ -7,6 +7,7 @@ import json
 import random
 import typing
 
+import pytest
 from helpers import world_event
 
 from vita_e.fsm import events as ev
@@ -43,3 +44,23 @@ def test_every_event_and_command_kind_round_trips_through_json():
         assert ev.event_from_dict(json.loads(json.dumps(event.to_dict()))) == event, event
     for command in commands.values():
         assert ev.command_from_dict(json.loads(json.dumps(command.to_dict()))) == command, command
+
+
+
+@pytest.mark.parametrize(("read", "data", "message"), [
+    (ev.event_from_dict, "tick", "event must be an object, got str"),
+    (ev.command_from_dict, ["halt"], "command must be an object, got list"),
+    (ev.event_from_dict, {"kind": "teleport"}, "unknown event kind 'teleport'"),
+    (ev.event_from_dict, {"kind": "tick", "when": 3}, "event 'tick' has unknown field(s) ['when']"),
+    (ev.command_from_dict, {"kind": "halt", "category": 1, "reason": "x", "speed": 2},
+     "command 'halt' has unknown field(s) ['speed']"),
+    (ev.event_from_dict, {"kind": "utterance", "text": "hi"}, "event 'utterance': "),
+    (ev.command_from_dict, {"kind": "halt"}, "command 'halt': "),
+])
+def test_a_bad_record_is_refused_with_what_is_wrong(read, data, message):
+    """Traces and wire messages are read with these: a bad record is one ValueError naming the
+    record's kind and what is wrong with it, never a TypeError from deep inside."""
+    with pytest.raises(ValueError) as exc:
+        read(data)
+    assert str(exc.value).startswith(message), str(exc.value)
+    assert "\n" not in str(exc.value)

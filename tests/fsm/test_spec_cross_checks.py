@@ -114,6 +114,23 @@ BAD: dict[str, tuple[Callable[[dict[str, Any]], None], str, str]] = {
                                  "dreaming"),
     "leads-to: unknown event excluded": (_set(f"invariants.{LEADS}.without", ["utterance"]),
                                          f"invariants[{LEADS}].without[0]", "utterance"),
+    # the timing and the deployment ranges against each other
+    "decision warning after its deadline": (_set("timing.decision_slow_ticks", 5), "timing.decision_slow_ticks",
+                                            "past decision_deadline_ticks (4)"),
+    "chunk warning after its deadline": (_set("timing.chunk_slow_ticks", 5), "timing.chunk_slow_ticks",
+                                         "past chunk_deadline_ticks (4)"),
+    "deployment range min above max": (_set("deployment.decision_deadline_ticks", {"min": 8, "max": 4}),
+                                       "deployment.decision_deadline_ticks", "min above max: '8..4'"),
+    "deployment range below the warning": (_set("deployment.chunk_deadline_ticks", {"min": 3, "max": 6}),
+                                           "deployment.chunk_deadline_ticks", "starts below chunk_slow_ticks (4): '3..6'"),
+    "deployment chunk deadline not under the chunk": (_set("deployment.chunk_deadline_ticks", {"min": 4, "max": 16}),
+                                                      "deployment.chunk_deadline_ticks", "not under chunk_size (16)"),
+    "bound neither a number nor a timing field": (
+        _set(f"invariants.{BOUNDED}.within_ticks", "2 * decision_deadline_ticks"),
+        f"invariants[{BOUNDED}].within_ticks", "expected a timing field"),
+    "invalid field inside a list": (_set("model_machine.states.1.mode", 7), "model_machine.states[1].mode", "7"),
+    "missing field": (lambda d: d["timing"].pop("chunk_size"), "timing.chunk_size", "Field required"),
+    "invariants not a list": (_set("invariants", 5), "invariants", "5"),
 }
 
 
@@ -127,6 +144,26 @@ def test_each_cross_check_names_the_field_and_the_value(name):
     message = str(exc.value)
     assert "\n" not in message and "bad.yaml" in message
     assert field in message and str(value) in message, message
+
+
+def test_the_top_level_must_be_a_mapping():
+    with pytest.raises(SpecError, match=r"^bad.yaml: \(top level\): expected a mapping, got list$"):
+        spec_from_data([DATA], "bad.yaml")
+
+
+def test_a_spec_path_that_is_a_folder_is_one_clear_line(tmp_path):
+    with pytest.raises(SpecError, match=r"cannot read \(IsADirectoryError\)$"):
+        load_spec_data(tmp_path)
+
+
+def test_an_empty_list_field_may_be_written_as_null():
+    data = copy.deepcopy(DATA)
+    index = _first(data["model_machine"]["transitions"], conditions="owns_speech")
+    data["model_machine"]["transitions"][index]["conditions"] = None
+    data["reactions"][0]["unless"] = None
+    spec = spec_from_data(data, "ok.yaml")
+    assert spec.model_machine.transitions[index].conditions == []
+    assert spec.reactions[0].unless == []
 
 
 @pytest.mark.parametrize("kinds", [["estop"], ["estop_reset"], ["fault"], ["estop", "estop_reset", "fault"]])

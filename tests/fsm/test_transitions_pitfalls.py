@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import itertools
 import sys
 
@@ -12,7 +13,7 @@ from transitions import Machine, MachineError
 from vita_e.fsm import events as ev
 from vita_e.fsm.core import _Slot
 from vita_e.fsm.machines import attach_machines
-from vita_e.fsm.spec import load_spec
+from vita_e.fsm.spec import load_spec, load_spec_data, spec_from_data
 
 SPEC = load_spec()
 
@@ -170,47 +171,77 @@ def _assert_queued(probe_cls, guards):
     assert probe.errors == []
 
 
-def test_machines_are_built_from_the_spec_not_restated():
+def _prepares(transitions, state, trigger, chosen):
+    """`transitions` runs the prepare callbacks of every transition it tries, in order, before
+    it checks that one's guards: those of the candidates up to ``chosen`` (all when None)."""
+    out = []
+    for t in transitions:
+        if t.trigger == trigger and state in t.source:
+            out += t.prepare
+            if t is chosen:
+                break
+    return out
+
+
+def _with_every_callback_kind():
+    """The spec with a prepare and a before callback on every model transition that has an after
+    one, and an unless guard on every one without conditions (the shipped spec uses only after
+    and conditions): the machines must carry each kind, in its order."""
+    data, _ = load_spec_data()
+    data = copy.deepcopy(data)
+    for t in data["model_machine"]["transitions"]:
+        after = t.get("after")
+        if after:
+            after = [after] if isinstance(after, str) else after
+            t["prepare"], t["before"] = [after[-1]], [after[0]]
+        if not t.get("conditions"):
+            t["unless"] = ["owns_speech"]
+    return spec_from_data(data, "every-callback-kind")
+
+
+@pytest.mark.parametrize("spec", [SPEC, _with_every_callback_kind()], ids=["shipped", "every_callback_kind"])
+def test_machines_are_built_from_the_spec_not_restated(spec):
     """Fire every trigger in every state on machines built by attach_machines and compare what
     they do with the spec: the destination, the callbacks in order, and a refusal (an error to
     on_exception, the state kept) for every trigger the spec does not allow there; and a trigger
     fired from a callback is queued."""
-    probe_cls, guards = _probe_class(SPEC)
-    mm, rm = SPEC.model_machine, SPEC.role_machine
+    probe_cls, guards = _probe_class(spec)
+    mm, rm = spec.model_machine, spec.role_machine
     # fresh machines start where the spec says, both roles
     for active, role in ((True, "active"), (False, "standby")):
-        probe, model_machine, role_machine = _built(probe_cls, SPEC, active=active)
+        probe, model_machine, role_machine = _built(probe_cls, spec, active=active)
         assert (probe.state, probe.role) == (mm.initial, role)
         # only the spec's triggers exist (no auto transitions such as to_idle)
-        assert set(model_machine.events) == set(SPEC.model_triggers)
-        assert set(role_machine.events) == set(SPEC.role_triggers)
-        assert not any(hasattr(probe, f"to_{s}") for s in SPEC.model_states + ["active", "standby"])
+        assert set(model_machine.events) == set(spec.model_triggers)
+        assert set(role_machine.events) == set(spec.role_triggers)
+        assert not any(hasattr(probe, f"to_{s}") for s in spec.model_states + ["active", "standby"])
     checked = 0
-    for state, trigger, bits in itertools.product(SPEC.model_states, SPEC.model_triggers,
+    for state, trigger, bits in itertools.product(spec.model_states, spec.model_triggers,
                                                   itertools.product((False, True), repeat=len(guards))):
         conditions = dict(zip(guards, bits, strict=True))
-        probe, _, _ = _built(probe_cls, SPEC, state)
+        probe, _, _ = _built(probe_cls, spec, state)
         probe.conditions = conditions
         getattr(probe, trigger)()
         spec_tr = _expected(mm.transitions, state, trigger, conditions)
         where = f"{trigger} in {state} with {conditions}"
         if spec_tr is None:
             allowed = any(trigger == t.trigger and state in t.source for t in mm.transitions)
-            if allowed:  # allowed in this state, but no guard holds: nothing happens, no error
-                assert (probe.state, probe.errors, probe.calls) == (state, [], []), where
+            if allowed:  # allowed in this state, but no guard holds: nothing but the prepares happens
+                assert (probe.state, probe.errors) == (state, []), where
+                assert [c for c, _ in probe.calls] == _prepares(mm.transitions, state, trigger, None), where
             else:  # the spec does not allow it here: refused, reported, state kept
                 assert probe.state == state, where
                 assert len(probe.errors) == 1 and isinstance(probe.errors[0], MachineError), where
         else:
             assert probe.errors == [], where
             assert probe.state == spec_tr.dest, where
-            expected_calls = [*spec_tr.prepare, *spec_tr.before, *spec_tr.after]
+            expected_calls = [*_prepares(mm.transitions, state, trigger, spec_tr), *spec_tr.before, *spec_tr.after]
             assert [c for c, _ in probe.calls] == expected_calls, where
         checked += 1
-    assert checked >= len(SPEC.model_states) * len(SPEC.model_triggers)
+    assert checked >= len(spec.model_states) * len(spec.model_triggers)
     # the role machine: promote/demote in each role
-    for role, trigger in itertools.product(["active", "standby"], SPEC.role_triggers):
-        probe, _, _ = _built(probe_cls, SPEC, active=(role == "active"))
+    for role, trigger in itertools.product(["active", "standby"], spec.role_triggers):
+        probe, _, _ = _built(probe_cls, spec, active=(role == "active"))
         getattr(probe, trigger)()
         spec_tr = next((t for t in rm.transitions if t.trigger == trigger and role in t.source), None)
         if spec_tr is None:

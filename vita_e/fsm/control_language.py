@@ -126,11 +126,6 @@ class ControlLanguageParser:
     def finished(self) -> bool:
         return self._finished
 
-    @property
-    def pristine(self) -> bool:
-        """Nothing fed yet (so an equivalent parser can be made afresh)."""
-        return not self._finished and not self._buffer and self._decision is None and not self._leading_text
-
     def feed(self, chunk: str) -> list[ParseEvent]:
         """Consume one chunk of model output (any size, possibly mid-token)."""
         if self._finished or not chunk:

@@ -538,7 +538,8 @@ class Core:
         if slot.turn != turn or slot.state != "thinking":
             self._emit(ev.Dropped("decision", model, turn, "turn not live"))
             return
-        if turn in self._decisions:
+        if turn in self._decisions:  # a parser reports one decision per turn: a second is a bug, on record
+            self._emit(ev.Dropped("decision", model, turn, "decided already"))
             return
         self._decisions[turn] = {"decision": decision}
         self._queue(f"decision.{decision}", model, turn=turn, uid=slot.uid, **extra)
