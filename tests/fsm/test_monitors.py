@@ -638,3 +638,53 @@ def test_an_always_invariant_is_judged_only_where_it_can_fail_and_everywhere_it_
     assert plan("not estop_latch or motion_commanded").classes is None
     # true whatever the state unless motion is commanded: judged at motion commands only
     assert plan("estop_latch or not motion_commanded").classes == restricted.classes
+
+
+def test_a_command_atom_has_its_declared_default_wherever_the_command_is_another_kind(monkeypatch):
+    """The planner judges a formula only at the commands its command atoms name, trusting each
+    atom to hold its default everywhere else (CMD_ATOMS). A spec may combine an atom with
+    others so that it is judged at every position: there the default must be what it says.
+    Every command atom is evaluated at every other command (and at the end of every step) of
+    walks through the richest world."""
+    import random
+
+    from helpers import world_event
+
+    from vita_e.fsm import monitors
+    from vita_e.fsm.atoms import ATOMS, CMD_ATOMS
+    from vita_e.fsm.checker import Explorer
+    from vita_e.fsm.core import Core
+    from vita_e.fsm.environment import WORLDS, World
+
+    bounds = Explorer(SPEC, WORLDS["product"]).bounds
+    judged = dict.fromkeys(CMD_ATOMS, 0)
+    real_position = monitors.Position
+
+    def position(event, cmd, view, t, seg, timing):
+        pos = real_position(event, cmd, view, t, seg, timing)
+        for name, (classes, default) in CMD_ATOMS.items():
+            if not isinstance(cmd, classes):
+                assert ATOMS[name](pos) == default, (name, cmd, event)
+                judged[name] += 1
+        return pos
+
+    monkeypatch.setattr(monitors, "Position", position)
+    for seed in range(12):
+        rng = random.Random(seed)
+        core, world, monitor = Core(SPEC), World(), Monitor(SPEC)
+        for _ in range(120):
+            event = world_event(core, world, rng, bounds)
+            out = core.handle(event)
+            monitor.step(event, out, core.view())
+            world = world.after(event, out, bounds)
+    assert all(judged.values()), judged
+
+
+def test_a_tick_brings_only_a_stopping_robot_to_rest():
+    from vita_e.fsm.robot_model import AbstractRobot
+
+    moving = AbstractRobot("moving", True, False, 0, (3, 1), None)
+    still = AbstractRobot("still", False, True, 0, None, 1)
+    assert moving.at_tick() == moving and still.at_tick() == still
+    stopping = AbstractRobot("stopping", False, True, 7, None, 1)
+    assert stopping.at_tick() == AbstractRobot("still", False, True, 0, None, None)
