@@ -688,3 +688,42 @@ def test_a_tick_brings_only_a_stopping_robot_to_rest():
     assert moving.at_tick() == moving and still.at_tick() == still
     stopping = AbstractRobot("stopping", False, True, 7, None, 1)
     assert stopping.at_tick() == AbstractRobot("still", False, True, 0, None, None)
+
+
+def test_a_speech_that_ends_by_itself_right_after_the_estop_is_still_cut_and_judged_stopped():
+    """The e-stop obliges every speech playing when it was pressed to stop. One that finishes on
+    its own in the same tick, before the core acts on the e-stop: the e-stop (first priority)
+    is applied before the finish and cuts the stream, and the monitors see no missed stop.
+    (The checker explores only one order of these two arrivals, the finish first.)"""
+    run = ScriptedRun()  # asserts that the monitors see no violation at every step
+    turn = run.ask("tell me a story")
+    run.reply(turn, "[RES] Once upon a time.")
+    run.tick()
+    speech = run.last(ev.Speak)
+    run.send(ev.EStop())
+    run.send(ev.SpeechFinished(speech.stream))
+    mark = run.mark()
+    run.tick(3)
+    after = run.since(mark)
+    assert after[:3] == [ev.Applied("estop_press", "estop", "I"), ev.Halt(SPEC.timing.stop_category.estop, "estop"),
+                         ev.StopSpeech(speech.stream)]
+    assert not run.violations
+
+
+def test_the_monitor_counts_a_speech_that_ended_by_itself_as_stopped_after_an_estop():
+    """A trace judged on its own (``vita-e trace check``): the e-stop is pressed while a reply
+    plays, the reply finishes by itself, and the record holds no cut for it. The speech did
+    stop, so the e-stop's obligation for it is met; only the stop itself is still owed."""
+    run = ScriptedRun()
+    turn = run.ask("tell me a story")
+    run.reply(turn, "[RES] Once upon a time.")
+    run.tick()
+    speech = run.last(ev.Speak)
+    core, monitor = run.core, run.monitor
+    assert monitor.step(ev.EStop(), core.handle(ev.EStop()), core.view()) == []
+    finished = ev.SpeechFinished(speech.stream)
+    assert monitor.step(finished, core.handle(finished), core.view()) == []
+    commands = [c for c in core.handle(ev.Tick()) if c != ev.StopSpeech(speech.stream)]
+    assert ev.Halt(SPEC.timing.stop_category.estop, "estop") in commands
+    assert monitor.step(ev.Tick(), commands, core.view()) == []
+    assert monitor.step(ev.Tick(), core.handle(ev.Tick()), core.view()) == []

@@ -205,9 +205,7 @@ class Monitor:
         self.t = _thaw_tracked(snap)
         obligations = snap.obligations
         self.obligations = {inv.id: dict(v) for inv, v in zip(self._bounded, obligations, strict=True) if v}
-        self._parsers = {}
-        for turn, text in self.t.received.items():  # the same text brings a new parser to the same point
-            self._parser(turn).feed(text)
+        self._parsers = {}  # made again when the turn's next output comes (_parser)
 
     def forget_ids_except(self, keep: set[tuple[str, int]]) -> None:
         """Drop remembered dead ids that can no longer occur (exhaustive checker only).
@@ -236,9 +234,12 @@ class Monitor:
         return bool(self.t.alive_epoch) or self.t.retraction_open is not None
 
     def _parser(self, turn: int) -> ControlLanguageParser:
+        """The parser of a turn's open output stream, at the point its text so far brings it to
+        (after a restore it is made again from that text: most steps never read it)."""
         parser = self._parsers.get(turn)
         if parser is None:
             parser = self._parsers[turn] = ControlLanguageParser(**self._parser_args)  # type: ignore[arg-type]
+            parser.feed(self.t.received.get(turn, ""))
         return parser
 
     def _forget_live_turn(self, turn: int, cancelled: bool) -> None:
