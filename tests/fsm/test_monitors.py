@@ -727,3 +727,38 @@ def test_the_monitor_counts_a_speech_that_ended_by_itself_as_stopped_after_an_es
     assert ev.Halt(SPEC.timing.stop_category.estop, "estop") in commands
     assert monitor.step(ev.Tick(), commands, core.view()) == []
     assert monitor.step(ev.Tick(), core.handle(ev.Tick()), core.view()) == []
+
+
+def _judged(run: ScriptedRun, event: Any, without: Any = None) -> list[Any]:
+    """Feed ``event`` to the core and judge the step as a trace would show it, ``without`` one
+    command (the cut of a speech that had already ended by itself is not in such a record)."""
+    commands = [c for c in run.core.handle(event) if c != without]
+    return run.monitor.step(event, commands, run.core.view())
+
+
+def _speaking(run: ScriptedRun) -> ev.Speak:
+    turn = run.ask("tell me a story")
+    run.reply(turn, "[RES] Once upon a time.")
+    run.tick()
+    return run.last(ev.Speak)
+
+
+def test_the_monitor_counts_a_speech_that_ended_by_itself_as_silenced_by_a_stop_phrase():
+    run = ScriptedRun()
+    speech = _speaking(run)
+    uid = run.say("stop")  # the utterance, then what the stop detector heard in it
+    assert _judged(run, ev.StopHeard(uid)) == []
+    assert _judged(run, ev.SpeechFinished(speech.stream)) == []
+    assert _judged(run, ev.Tick(), without=ev.StopSpeech(speech.stream)) == []
+    assert _judged(run, ev.Tick()) == []
+
+
+def test_the_monitor_counts_a_speech_that_ended_by_itself_as_cut_for_an_interruption():
+    run = ScriptedRun()
+    speech = _speaking(run)
+    question = run.ask("what do you see?")
+    assert question.model == "II"
+    assert _judged(run, ev.ModelOutput("II", question.turn, "[RES] I see a can.", True)) == []
+    assert _judged(run, ev.SpeechFinished(speech.stream)) == []
+    assert _judged(run, ev.Tick(), without=ev.StopSpeech(speech.stream)) == []
+    assert _judged(run, ev.Tick()) == []
