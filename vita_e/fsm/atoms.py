@@ -67,19 +67,20 @@ class Tracked:
 
 @dataclass
 class Segment:
-    """The commands of one applied reaction (between two ``Applied`` markers)."""
+    """The commands of one applied reaction (between two ``Applied`` markers). Every field is
+    given where the monitor opens a segment: no default stands in for a forgotten one."""
 
-    pattern: str | None = None
-    moving_at_start: bool = False
-    disturbed: bool = False
-    looping_at_start: bool = False  # an action loop was running when the segment began
-    retracted: bool = False  # the segment has commanded a retraction
-    thinking_at_start: frozenset[str] = frozenset()  # models with an undecided turn when the step began
-    waiting_at_start: frozenset[str] = frozenset()  # models waiting for a chunk when the step began
-    ages_at_start: tuple[dict[str, int], dict[str, int]] = ({}, {})  # model -> age of its turn, its request
+    pattern: str | None
+    moving_at_start: bool
+    disturbed: bool
+    looping_at_start: bool  # an action loop was running when the segment began
+    retracted: bool  # the segment has commanded a retraction
+    thinking_at_start: frozenset[str]  # models with an undecided turn when the step began
+    waiting_at_start: frozenset[str]  # models waiting for a chunk when the step began
+    ages_at_start: tuple[dict[str, int], dict[str, int]]  # model -> age of its turn, its request
     # models whose undecided turn / unanswered request has been warned about as slow (before
     # the step, or earlier in it)
-    slow_at_start: tuple[set[str], set[str]] = (set(), set())
+    slow_at_start: tuple[set[str], set[str]]
 
 
 @dataclass
