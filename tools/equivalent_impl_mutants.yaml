@@ -64,3 +64,17 @@ core:Core._drain_errors:off_by_one:87925357: >-
 core:Core._drain_errors:off_by_one:3037c28b: >-
   The internal fault's arrival number 0 -> -1: as for 0 -> 1, the number of an item applied at
   once is read only by e-stop and reset reactions, and a fault is neither.
+
+# -- monitors: a branch another one always precedes ---------------------------------------------
+monitors:Monitor._observe_command:drop_stmt:94184c92.3: >-
+  The fault of the model that owes a task not clearing the owed task: a task is owed only while
+  the retraction before it runs (the [ACT] acted on with nothing to retract starts its loop in
+  the same reaction), so the robot moves, and the owner's fault then is fault_active_moving,
+  whose Halt (earlier in the same step) clears the owed task already; a robot fault halts too.
+
+# -- control_language: when a '[' that cannot start a token becomes text --------------------------
+control_language:ControlLanguageParser._drain:cmp_flip:372cc464: >-
+  `len(buffer) <= 14` instead of `< 14` for an unmatched '[' with no ']': a 14-character buffer
+  holds '[' and 13 more characters, one more than the longest token's 12, so it can never become
+  a token; waiting one more chunk before passing '[' on as text only delays plain text, which
+  yields no parse event, and the finished output (decision, speech, instruction, flags) is the same.

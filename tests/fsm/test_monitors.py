@@ -762,3 +762,14 @@ def test_the_monitor_counts_a_speech_that_ended_by_itself_as_cut_for_an_interrup
     assert _judged(run, ev.SpeechFinished(speech.stream)) == []
     assert _judged(run, ev.Tick(), without=ev.StopSpeech(speech.stream)) == []
     assert _judged(run, ev.Tick()) == []
+
+
+def test_a_violation_names_the_step_it_happened_at():
+    """A violation points into the trace by its step number (the 1-based count of steps judged)."""
+    from vita_e.fsm.core import EpochId
+
+    run = ScriptedRun()
+    run.tick(2)
+    assert run.monitor.steps == 2
+    bad = run.monitor.step(ev.Tick(), [ev.ExecuteChunk("I", EpochId(99), 0)], run.core.view())
+    assert bad and {v.step for v in bad} == {3}
