@@ -178,3 +178,17 @@ def test_a_finished_parser_stays_finished():
     assert parser.finish() and parser.finished
     assert parser.feed("[ACT] ok [INST] pick up the can") == []
     assert parser.finish() == []
+
+
+def test_a_parser_with_the_defaults_reads_as_the_shipped_spec_says():
+    """The runtime's workers, the openpi-style policy and the evaluations parse with the
+    defaults; the core and the monitors with the spec's values. They must be the same, or a
+    model's output would be cut or read differently depending on who reads it."""
+    from vita_e.fsm.control_language import ControlLanguageParser
+    from vita_e.fsm.spec import load_spec
+
+    cl = load_spec().control_language
+    parser = ControlLanguageParser()
+    assert dict(parser.tokens) == cl.token_map()
+    assert parser.delimiter == cl.instruction_delimiter
+    assert (parser.max_speech_chars, parser.max_instruction_chars) == (cl.max_speech_chars, cl.max_instruction_chars)
