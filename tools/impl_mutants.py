@@ -1125,7 +1125,8 @@ def check_baseline(args: argparse.Namespace) -> None:
 
 def coverage_map(args: argparse.Namespace, rebuild: bool = False) -> Any:
     """The coverage map of stage 1 at --coverage-map, built (and saved) when it is missing, does
-    not match the modules to mutate or the test files, or ``rebuild``."""
+    not match the modules to mutate, or ``rebuild``. A test file new or changed since it was
+    made runs for every mutant (``CoverageMap.files_for``): a rebuild is not needed for it."""
     path = Path(args.coverage_map) if Path(args.coverage_map).is_absolute() else ROOT / args.coverage_map
     files = discover_fast_suite()
     modules = {short: read_module(short) for short in MODULES}
@@ -1133,11 +1134,13 @@ def coverage_map(args: argparse.Namespace, rebuild: bool = False) -> Any:
     if cmap is not None:
         stale = cmap.stale_modules({m: modules[m] for m in _modules(args.module)})
         changed = [f for f in files if cmap.changed(f, ROOT)]
-        if not stale and not changed:
-            print(f"# coverage map: {_rel(path)} (matches the modules and test files)", flush=True)
+        if not stale:
+            note = (f"; test files new or changed since, run for every mutant: {', '.join(changed)}"
+                    if changed else " (matches the modules and test files)")
+            print(f"# coverage map: {_rel(path)}{note}", flush=True)
             return cmap
-        why = (f"changed since it was made: {', '.join(stale + changed)}")
-        print(f"# coverage map: {_rel(path)} {why}; rebuilding", flush=True)
+        print(f"# coverage map: {_rel(path)}: changed since it was made: {', '.join(stale)}; rebuilding",
+              flush=True)
     runner = Runner(Plan([]), jobs=1)
     try:
         slot = runner._free[0]
