@@ -78,3 +78,22 @@ control_language:ControlLanguageParser._drain:cmp_flip:372cc464: >-
   holds '[' and 13 more characters, one more than the longest token's 12, so it can never become
   a token; waiting one more chunk before passing '[' on as text only delays plain text, which
   yields no parse event, and the finished output (decision, speech, instruction, flags) is the same.
+
+# -- core and spec: defences and strictness no input reaches --------------------------------------
+core:Core._match:break_continue:aca90c7e.5: >-
+  A reaction whose `unless` guard holds is skipped with `break` instead of `continue`: the only
+  reaction with one (execute_chunk, unless halt_latched or estop_latched) is the last candidate
+  for chunk_ready, and in reachable states no chunk arrives for the current epoch of an acting
+  model while a latch is set (the reaction that sets a latch cancels the loop; a new loop starts
+  only once the latch is cleared), so there is never a later candidate to skip or reach.
+core:Core._match:drop_stmt:1b5a1175.5: >-
+  The `unless` guard of a reaction ignored (`continue` -> `pass`): as for the `break` entry, no
+  reachable state has the latch set when a current chunk meets an acting model (issue 17: "the
+  latch is never true at any motion command"); only the all-states table test reaches the line.
+core:Core._record:drop_stmt:f7b7166c.2: >-
+  A decision recorded without its utterance: every record.* effect belongs to a decision.*
+  reaction, and _queue_decision always queues those with the uid of the thinking slot's turn,
+  so the early return for a missing uid is never taken.
+spec:Spec.with_deadlines:bool_flip:632c8aba: >-
+  `zip(DEADLINES, (decision, chunk), strict=False)`: both sides always have two items, so
+  strictness never matters.

@@ -304,3 +304,26 @@ def test_malformed_output_never_moves_and_is_recorded(text):
     run.tick()
     assert uid in run.decided()
     assert not any(isinstance(c, ev.StartActionLoop) for c in run.all_commands())
+
+
+@pytest.mark.parametrize("before", ["idle", "speaking", "acting"])
+def test_an_act_with_nothing_to_say_starts_its_task_silently(before):
+    """``[ACT] [INST] pick up the can``: no words before the instruction. The task starts (after
+    a retraction when another one runs), nothing is spoken for the turn, and nothing faults."""
+    run = ScriptedRun()
+    if before == "acting":
+        run.moving()
+    if before == "speaking":
+        story = run.ask("tell me a story")
+        run.reply(story, "[RES] Once upon a time.")
+        run.tick()
+    turn = run.ask("pick up the can")
+    run.reply(turn, "[ACT] [INST] pick up the can")
+    run.tick()
+    if before == "acting":
+        run.send(ev.RetractionDone(run.last(ev.Retract).retraction))
+        run.tick()
+    assert run.last(ev.StartActionLoop).instruction == "pick up the can"
+    assert run.decided()[turn.uid] == "acted"
+    assert not any(isinstance(c, ev.Speak) and c.turn == turn.turn for c in run.all_commands())
+    assert not any(isinstance(c, ev.FaultRecorded) for c in run.all_commands())

@@ -128,6 +128,8 @@ BAD: dict[str, tuple[Callable[[dict[str, Any]], None], str, str]] = {
     "bound neither a number nor a timing field": (
         _set(f"invariants.{BOUNDED}.within_ticks", "2 * decision_deadline_ticks"),
         f"invariants[{BOUNDED}].within_ticks", "expected a timing field"),
+    "bound that does not parse": (_set(f"invariants.{BOUNDED}.within_ticks", "decision_deadline_ticks +"),
+                                  f"invariants[{BOUNDED}].within_ticks", "decision_deadline_ticks +"),
     "invalid field inside a list": (_set("model_machine.states.1.mode", 7), "model_machine.states[1].mode", "7"),
     "missing field": (lambda d: d["timing"].pop("chunk_size"), "timing.chunk_size", "Field required"),
     "invariants not a list": (_set("invariants", 5), "invariants", "5"),
@@ -177,3 +179,18 @@ def test_a_leads_to_may_start_from_any_state_or_a_named_one():
     data = copy.deepcopy(DATA)
     data["invariants"][LEADS]["source"] = "idle"
     assert spec_from_data(data, "ok.yaml").invariants[LEADS].source == "idle"
+
+
+@pytest.mark.parametrize(("data", "loc"), [
+    ({"timing": {}}, ("timing", "chunk_size")),  # a key that is not there
+    ({"priorities": ["estop"]}, ("priorities", 3)),  # past the end of a list
+    ({"timing": 5}, ("timing", "chunk_size")),  # through a value that holds nothing
+    ({"tokens": [1]}, ("tokens", 0, "token")),
+])
+def test_the_value_shown_for_a_path_that_leaves_the_data_is_none(data, loc):
+    """An error line shows the value at the field's path; a path pydantic reports beyond what
+    the file holds shows none, rather than raising out of the loader."""
+    from vita_e.fsm.spec import _lookup
+
+    assert _lookup(data, loc) is None
+    assert _lookup({"a": [{"b": 7}]}, ("a", 0, "b")) == 7

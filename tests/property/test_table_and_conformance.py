@@ -127,3 +127,16 @@ def test_every_transition_in_an_implementation_trace_is_allowed_by_the_spec(seed
             if chain:
                 assert chain[0][2] == before[name]
     assert fired > 500
+
+
+def test_the_transition_table_is_the_spec_s_model_machine_and_nothing_more():
+    """The table the conformance test and the diagram read off a built machine: exactly the
+    spec's transitions, each with its guards on the right side (conditions, unless), and no
+    transition `transitions` would add by itself (auto transitions such as to_idle)."""
+    expected: dict = {}
+    for t in SPEC.model_machine.transitions:
+        for source in t.source:
+            expected.setdefault((source, t.trigger), []).append((t.dest, tuple(t.conditions), tuple(t.unless)))
+    assert transition_table(SPEC) == expected
+    assert any(unless for rows in expected.values() for _, _, unless in rows)  # both sides are exercised
+    assert any(conds for rows in expected.values() for _, conds, _ in rows)
