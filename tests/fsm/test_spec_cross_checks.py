@@ -194,3 +194,20 @@ def test_the_value_shown_for_a_path_that_leaves_the_data_is_none(data, loc):
 
     assert _lookup(data, loc) is None
     assert _lookup({"a": [{"b": 7}]}, ("a", 0, "b")) == 7
+
+
+def test_the_error_line_counts_the_other_problems():
+    """One line for the first problem, and how many more there are (fix one, see the next)."""
+    one = copy.deepcopy(DATA)
+    _set("model_machine.initial", "asleep")(one)
+    two = copy.deepcopy(one)
+    _set("control_language.instruction_delimiter", "[DO]")(two)
+    three = copy.deepcopy(two)
+    _set("deployment.chunk_deadline_ticks", {"min": 4, "max": 16})(three)
+    messages = []
+    for data in (one, two, three):
+        with pytest.raises(SpecError) as exc:
+            spec_from_data(data, "bad.yaml")
+        messages.append(str(exc.value))
+    assert "more)" not in messages[0]
+    assert messages[1].endswith(" (+1 more)") and messages[2].endswith(" (+2 more)"), messages

@@ -148,3 +148,44 @@ def test_any_positive_speech_rate_loads_and_zero_does_not(tmp_path, capsys):
     path = _write(tmp_path, lambda d: d["timing"].__setitem__("speech_words_per_second", 0))
     code, _, err = _run(capsys, "verify", str(path))
     assert code == 2 and "timing.speech_words_per_second" in err
+
+
+@pytest.mark.parametrize(("content", "needle"), [
+    (b"timing: {}\n\x00more: 1\n", "YAML syntax error: unacceptable character #x0000"),  # a reader error
+    (b"timing: \xff\xfe\n", "cannot read (UnicodeDecodeError)"),
+])
+def test_an_unreadable_spec_file_is_one_line(tmp_path, capsys, content, needle):
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(content)
+    code, out, err = _run(capsys, "verify", str(path))
+    assert code == 2 and out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert f"{path}: {needle}" in lines[0], lines[0]
+
+
+def test_a_spec_file_that_may_not_be_read_is_one_line(tmp_path, capsys, monkeypatch):
+    path = tmp_path / "locked.yaml"
+    path.write_text("timing: {}\n")
+    real_read_text = Path.read_text
+
+    def refuse(self, *args, **kwargs):  # a fake of a file this user may not read (tests run as root)
+        if self == path:
+            raise PermissionError(13, "Permission denied", str(self))
+        return real_read_text(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "read_text", refuse)
+    code, out, err = _run(capsys, "verify", str(path))
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and err.strip().endswith(f"{path}: cannot read (PermissionError)"), err
+
+
+@pytest.mark.parametrize(("mutate", "path"), [
+    (lambda d: d["control_language"]["tokens"][0].__setitem__("decision", 5), "control_language.tokens[0].decision:"),
+    (lambda d: d["reactions"][0].__setitem__("self_in", 5), "reactions[0].self_in:"),
+    (lambda d: d["model_machine"]["transitions"][0].__setitem__("source", [5]),
+     "model_machine.transitions[0].source[0]:"),
+])
+def test_a_wrong_type_names_the_field_path_as_the_file_writes_it(tmp_path, capsys, mutate, path):
+    code, _, err = _run(capsys, "verify", str(_write(tmp_path, mutate)))
+    assert code == 2 and f"bad.yaml: {path} " in err, err

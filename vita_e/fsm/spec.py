@@ -436,9 +436,8 @@ def spec_from_data(data: Any, source: str = "<spec>") -> Spec:
         spec = Spec.model_validate(data)
     except ValidationError as exc:
         err = exc.errors()[0]
-        loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p in (
-            "str", "list[str]", "int", "literal['respond','act','halt','end','ignore']")))
-        value = _lookup(data, tuple(p for p in err["loc"] if isinstance(p, int | str)))
+        loc = tuple(err["loc"])  # the schema has no union of types, so no type tag is in the path
+        value = _lookup(data, loc)
         value_txt = f" (value {value!r})" if not isinstance(value, dict | list) else ""
         raise SpecError(f"{source}: {_loc(loc)}: {err['msg']}{value_txt}") from None
     problems = list(_cross_checks(spec))
