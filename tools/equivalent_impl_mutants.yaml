@@ -73,7 +73,7 @@ monitors:Monitor._observe_command:drop_stmt:94184c92.3: >-
   whose Halt (earlier in the same step) clears the owed task already; a robot fault halts too.
 
 # -- control_language: when a '[' that cannot start a token becomes text --------------------------
-control_language:ControlLanguageParser._drain:cmp_flip:372cc464: >-
+control_language:ControlLanguageParser._drain:cmp_flip:ffd8594b: >-
   `len(buffer) <= 14` instead of `< 14` for an unmatched '[' with no ']': a 14-character buffer
   holds '[' and 13 more characters, one more than the longest token's 12, so it can never become
   a token; waiting one more chunk before passing '[' on as text only delays plain text, which
@@ -97,3 +97,14 @@ core:Core._record:drop_stmt:f7b7166c.2: >-
 spec:Spec.with_deadlines:bool_flip:632c8aba: >-
   `zip(DEADLINES, (decision, chunk), strict=False)`: both sides always have two items, so
   strictness never matters.
+monitors:_plan:drop_stmt:5b30fd97: >-
+  `break` dropped after the planner finds an assignment that falsifies the formula: the loop
+  then tries the remaining assignments, which can only set can_fail to True again; the plan is
+  the same, only found later.
+monitors:_plan:break_continue:111824b2: >-
+  `break` -> `continue` in the same search: the remaining assignments are tried, can_fail stays
+  True, and the plan is the same.
+control_language:ControlLanguageParser._text_piece:off_by_one:a9ccaf6e: >-
+  `max(-1, cap - kept)` instead of `max(0, ...)` when a piece would pass the raw cap: what is
+  kept never exceeds the cap (only truncated pieces are added), so `cap - kept` is never
+  negative and both give the same slice (also checked chunk by chunk on 60,000 random outputs).

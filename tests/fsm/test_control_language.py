@@ -90,6 +90,8 @@ def test_malformed_cases_have_defined_results():
         "[RES] a [INST] b": ("respond", "a", None, ("inst_without_act",)),
         "[HALT] stop [END] x": ("halt", "stop x", None, ("second_control_token",)),
         "[ACT] ok [INST] pick up [INST] the can": ("act", "ok", "pick up the can", ("second_control_token",)),
+        "[RES] 1 [2] and [x] 3": ("respond", "1 [2] and [x] 3", None, ()),
+        "[RES] [[]] ok": ("respond", "[[]] ok", None, ()),
         "[ACT] ok": ("act", "ok", None, ("act_without_inst",)),
         "[ACT] ok [INST]   ": ("act", "ok", None, ("empty_instruction",)),
         "um [RES] hi": ("respond", "hi", None, ("leading_text",)),
@@ -192,3 +194,52 @@ def test_a_parser_with_the_defaults_reads_as_the_shipped_spec_says():
     assert dict(parser.tokens) == cl.token_map()
     assert parser.delimiter == cl.instruction_delimiter
     assert (parser.max_speech_chars, parser.max_instruction_chars) == (cl.max_speech_chars, cl.max_instruction_chars)
+
+
+@pytest.mark.parametrize(("chunks", "decision"), [
+    (["[", "[RES] hi"], "respond"), (["um [a", "b] [HALT] stop"], "halt"), (["[x", "[END]"], "end"),
+])
+def test_a_stray_bracket_never_delays_the_decision(chunks, decision):
+    """A '[' that turns out not to start a token is text; the chunk that completes the real
+    token still yields the decision (a [HALT] a chunk late is a stop a chunk late)."""
+    parser = ControlLanguageParser()
+    assert parser.feed(chunks[0]) == []
+    assert DecisionKnown(decision) in parser.feed(chunks[1])
+
+
+def test_the_reply_of_an_inst_without_act_is_complete_when_the_inst_comes():
+    """``[RES] a [INST] b``: the reply is "a", and it is known (to be spoken) at the [INST],
+    not only when the stream ends."""
+    parser = ControlLanguageParser()
+    events = parser.feed("[RES] a [INST] b")
+    assert SpeechComplete("a") in events
+    assert parser.finish()[-1].output.flags == ("inst_without_act",)
+
+
+def test_the_raw_cap_counts_what_earlier_pieces_kept():
+    """Raw text is kept up to four times the cap, over all the pieces: a piece that comes when
+    the cap is full keeps nothing."""
+    parser = ControlLanguageParser(max_speech_chars=10)
+    parser.feed("[RES]")
+    parser.feed(" " * 39 + "a")  # exactly the raw cap (40)
+    parser.feed("b")
+    out = parser.finish()[-1].output
+    assert out.speech == "a" and "truncated" in out.flags
+
+
+@pytest.mark.parametrize(("text", "fed", "finished"), [
+    ("hello there", [], [DecisionKnown("malformed"), SpeechComplete("")]),
+    ("", [], [DecisionKnown("malformed"), SpeechComplete("")]),
+    ("[RES] hi", [DecisionKnown("respond")], [SpeechComplete("hi")]),
+    ("[ACT] ok", [DecisionKnown("act")], [SpeechComplete("ok"), InstructionComplete(None)]),
+    ("[ACT] ok [INST] go", [DecisionKnown("act"), SpeechComplete("ok")], [InstructionComplete("go")]),
+    ("[INST] x", [DecisionKnown("malformed")], [SpeechComplete("x")]),
+])
+def test_what_each_stream_yields_while_fed_and_when_it_ends(text, fed, finished):
+    """The core decides and speaks from these events, not from the final summary: an output with
+    no token must still end in a decision (malformed) and a (blank) reply, or its turn would
+    wait for its deadline; an [ACT] with no instruction ends with an empty one."""
+    parser = ControlLanguageParser()
+    assert parser.feed(text) == fed
+    events = parser.finish()
+    assert events[:-1] == finished and isinstance(events[-1], OutputFinished)

@@ -636,6 +636,9 @@ def test_an_always_invariant_is_judged_only_where_it_can_fail_and_everywhere_it_
     # false whenever the latch is off and no motion is commanded / whenever the latch is on
     assert plan("estop_latch or motion_commanded").classes is None
     assert plan("not estop_latch or motion_commanded").classes is None
+    # ... and judged at every command of a step, not only at its end
+    assert not plan("estop_latch or motion_commanded").end_only
+    assert not plan("not estop_latch or motion_commanded").end_only
     # true whatever the state unless motion is commanded: judged at motion commands only
     assert plan("estop_latch or not motion_commanded").classes == restricted.classes
 

@@ -184,10 +184,10 @@ class ControlLanguageParser:
                 continue
             match = _TOKEN_RE.match(self._buffer)
             if match is None:
-                close = self._buffer.find("]", 0, _MAX_TOKEN_LEN)
-                if not final and close < 0 and len(self._buffer) < _MAX_TOKEN_LEN \
-                        and _could_be_token(self._buffer):
-                    return  # a token may be split across chunks: wait for more
+                # only '[' and capitals so far (no ']': that would have matched or ended it), and
+                # short enough to still become a token: it may be split across chunks, so wait
+                if not final and len(self._buffer) < _MAX_TOKEN_LEN and _could_be_token(self._buffer):
+                    return
                 # not a token: the '[' is plain text
                 text, self._buffer = self._buffer[0], self._buffer[1:]
                 self._text_piece(text)
