@@ -73,12 +73,13 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def _load_sibling(name: str) -> Any:
     """A module beside this file (tools/ is not a package; the tests load this file by path)."""
+    if name in sys.modules:  # loaded already (this file loaded twice, as the tests may)
+        return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, Path(__file__).with_name(f"{name}.py"))
     assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault(name, module)
+    module = sys.modules[name] = importlib.util.module_from_spec(spec)  # dataclasses look it up
     spec.loader.exec_module(module)
-    return sys.modules[name]
+    return module
 
 
 impl_coverage = _load_sibling("impl_coverage")

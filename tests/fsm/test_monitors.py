@@ -693,16 +693,27 @@ def test_a_tick_brings_only_a_stopping_robot_to_rest():
     assert stopping.at_tick() == AbstractRobot("still", False, True, 0, None, None)
 
 
+def _judged(run: ScriptedRun, event: Any, without: Any = None) -> list[Any]:
+    """Feed ``event`` to the core and judge the step as a trace would show it, ``without`` one
+    command (the cut of a speech that had already ended by itself is not in such a record)."""
+    commands = [c for c in run.core.handle(event) if c != without]
+    return run.monitor.step(event, commands, run.core.view())
+
+
+def _speaking(run: ScriptedRun) -> ev.Speak:
+    turn = run.ask("tell me a story")
+    run.reply(turn, "[RES] Once upon a time.")
+    run.tick()
+    return run.last(ev.Speak)
+
+
 def test_a_speech_that_ends_by_itself_right_after_the_estop_is_still_cut_and_judged_stopped():
     """The e-stop obliges every speech playing when it was pressed to stop. One that finishes on
     its own in the same tick, before the core acts on the e-stop: the e-stop (first priority)
     is applied before the finish and cuts the stream, and the monitors see no missed stop.
     (The checker explores only one order of these two arrivals, the finish first.)"""
     run = ScriptedRun()  # asserts that the monitors see no violation at every step
-    turn = run.ask("tell me a story")
-    run.reply(turn, "[RES] Once upon a time.")
-    run.tick()
-    speech = run.last(ev.Speak)
+    speech = _speaking(run)
     run.send(ev.EStop())
     run.send(ev.SpeechFinished(speech.stream))
     mark = run.mark()
@@ -718,32 +729,13 @@ def test_the_monitor_counts_a_speech_that_ended_by_itself_as_stopped_after_an_es
     plays, the reply finishes by itself, and the record holds no cut for it. The speech did
     stop, so the e-stop's obligation for it is met; only the stop itself is still owed."""
     run = ScriptedRun()
-    turn = run.ask("tell me a story")
-    run.reply(turn, "[RES] Once upon a time.")
-    run.tick()
-    speech = run.last(ev.Speak)
-    core, monitor = run.core, run.monitor
-    assert monitor.step(ev.EStop(), core.handle(ev.EStop()), core.view()) == []
-    finished = ev.SpeechFinished(speech.stream)
-    assert monitor.step(finished, core.handle(finished), core.view()) == []
-    commands = [c for c in core.handle(ev.Tick()) if c != ev.StopSpeech(speech.stream)]
+    speech = _speaking(run)
+    assert _judged(run, ev.EStop()) == []
+    assert _judged(run, ev.SpeechFinished(speech.stream)) == []
+    commands = [c for c in run.core.handle(ev.Tick()) if c != ev.StopSpeech(speech.stream)]
     assert ev.Halt(SPEC.timing.stop_category.estop, "estop") in commands
-    assert monitor.step(ev.Tick(), commands, core.view()) == []
-    assert monitor.step(ev.Tick(), core.handle(ev.Tick()), core.view()) == []
-
-
-def _judged(run: ScriptedRun, event: Any, without: Any = None) -> list[Any]:
-    """Feed ``event`` to the core and judge the step as a trace would show it, ``without`` one
-    command (the cut of a speech that had already ended by itself is not in such a record)."""
-    commands = [c for c in run.core.handle(event) if c != without]
-    return run.monitor.step(event, commands, run.core.view())
-
-
-def _speaking(run: ScriptedRun) -> ev.Speak:
-    turn = run.ask("tell me a story")
-    run.reply(turn, "[RES] Once upon a time.")
-    run.tick()
-    return run.last(ev.Speak)
+    assert run.monitor.step(ev.Tick(), commands, run.core.view()) == []
+    assert _judged(run, ev.Tick()) == []
 
 
 def test_the_monitor_counts_a_speech_that_ended_by_itself_as_silenced_by_a_stop_phrase():
