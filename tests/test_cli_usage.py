@@ -47,3 +47,26 @@ def test_every_option_of_every_command_has_help_and_shows_its_default() -> None:
                     no_default.append(f"{' '.join(path)} {name} ({shown})")
     assert not unexplained, unexplained
     assert not no_default, no_default
+
+
+def test_verify_loads_neither_numpy_nor_the_runtime_before_it_starts() -> None:
+    """`vita-e verify` parses its arguments with the verifier's own area only: the other areas
+    import numpy and the runtime to name their choices, which verify never uses."""
+    code = ("import sys; from vita_e.cli import build_parser; "
+            "args = build_parser('verify').parse_args(['verify', '--json']); "
+            "print(args.func.__module__, sorted(m for m in ('numpy', 'torch', 'mujoco', 'vita_e.runtime') "
+            "if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["vita_e.fsm.cli", "[]"]
+
+
+def test_a_later_area_s_command_and_an_unknown_one_see_every_area_they_need() -> None:
+    from vita_e.cli import build_parser
+
+    later = build_parser("scenario").parse_args(["scenario", "run", "concurrency"])
+    assert later.command == "scenario" and later.files == ["concurrency"]
+    r = subprocess.run([sys.executable, "-m", "vita_e", "nosuch"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2
+    for command in ("verify", "scenario", "serve", "client"):  # the error lists every command
+        assert command in r.stderr

@@ -55,7 +55,12 @@ DESCRIPTION = ("VITA-E: a robot that sees, hears, speaks and acts at the same ti
                "tells more of each command.")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The whole command line; with ``command``, only up to the area that registers it.
+
+    Registering an area imports it, and some areas import numpy or the runtime to name
+    their choices: `vita-e verify` then waits for modules it never uses. A command no area
+    registers gets the whole parser, so its error and the help list every command."""
     parser = _Parser(prog="vita-e", description=DESCRIPTION)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     import importlib
@@ -68,13 +73,15 @@ def build_parser() -> argparse.ArgumentParser:
                 continue
             raise
         module.register(sub)
+        if command is not None and command in sub.choices:
+            break
     _explained(parser)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
     argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(argv[0] if argv else None)
     if not argv:  # a bare `vita-e`: what it can do, not an error
         parser.print_help()
         return 0
