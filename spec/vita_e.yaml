@@ -396,6 +396,10 @@ invariants:
     statement: Every decision recorded as answered, acted, halted, ignored or refused, every spoken reply and every started task is what the output of the live turn that owns it said (its own model, its own turn, its own instruction).
     kind: always
     holds: not foreign_output
+  - id: superseded_only_by_newer
+    statement: A turn is superseded only by a newer utterance - heard by a model, decided, or with a stop phrase in it - or by a stop of everything (an e-stop or a robot fault aborts every turn).
+    kind: always
+    holds: not unprovoked_supersede
   - id: deadline_not_early
     statement: A deadline fault comes only once the spec's deadline has passed - decision_deadline_ticks since the turn started, chunk_deadline_ticks since the latest chunk request (the tick of each counts).
     kind: always

@@ -243,3 +243,19 @@ def test_what_each_stream_yields_while_fed_and_when_it_ends(text, fed, finished)
     assert parser.feed(text) == fed
     events = parser.finish()
     assert events[:-1] == finished and isinstance(events[-1], OutputFinished)
+
+
+@pytest.mark.parametrize("chars", [199, 201, 450, 600, 601, 900])
+@pytest.mark.parametrize("shape", ["[ACT] {} [INST] pick up the can", "[RES] {} [INST] pick up the can",
+                                   "[RES] {}"])
+def test_the_speech_streamed_is_the_speech_parsed_whatever_its_length(chars, shape):
+    """What the robot says (the stream's SpeechComplete) is what parse() reads, under the speech
+    cap (600) and not the instruction's (200), and a reply within the cap is said whole."""
+    speech = ("the can is on the left side of the table " * 30)[:chars].strip()
+    text = shape.format(speech)
+    streamed = [e.text for e in feed_in_chunks(text, []) if isinstance(e, SpeechComplete)]
+    assert streamed == [parse(text).speech]
+    if len(speech) <= 600:
+        assert streamed == [speech]
+    else:
+        assert len(streamed[0]) <= 600 and speech.startswith(streamed[0])

@@ -208,12 +208,36 @@ def _() -> tuple[Trace, list[Trace]]:
                without(t, i, ev.CancelActionLoop), without(t, i, ev.StopSpeech)]
 
 
-@case("estop_latched", also=("stop_holds",))
-def _() -> tuple[Trace, Trace]:
+def _pressed_reset_pressed_then_act() -> tuple[Trace, Trace]:
+    """A reset counts for the e-stop it follows, not for a later one: pressed, reset, pressed
+    again, then an [ACT] - refused, as the second press was never reset. Tampered: acted, and its
+    task's loop started."""
     run, _ = moving()
     run.send(ev.EStop())
     run.tick()
-    return run.trace, with_tick(run.trace, ev.Retract(999))
+    run.send(ev.EStopReset())
+    run.tick()
+    run.send(ev.EStop())
+    run.tick()
+    turn = run.ask("pick up the can")
+    run.reply(turn, "[ACT] Okay. [INST] pick up the can")
+    run.tick()
+    t = run.trace
+    i = last_step_with(t, ev.Decided, lambda c: c.outcome == "refused")
+    refused = next(c for c in t[i][1] if isinstance(c, ev.Decided) and c.outcome == "refused")
+    acted = replaced(t, i, refused, ev.Decided(refused.uid, "acted", refused.model, refused.turn))
+    return t, inserted(acted, i, None, ev.StartActionLoop(turn.model, 999, "pick up the can"))
+
+
+@case("estop_latched", also=("stop_holds", "decision_provenance"))  # a loop no decision asked for
+def _() -> list[tuple[Trace, Trace]]:
+    run, loop = moving()
+    run.send(ev.EStop())
+    run.tick()
+    t = run.trace
+    # each kind of motion command under the latch: a retraction, and a new task's loop
+    restart = ev.StartActionLoop(loop.model, loop.epoch + 100, loop.instruction)
+    return [(t, with_tick(t, ev.Retract(999))), (t, with_tick(t, restart)), _pressed_reset_pressed_then_act()]
 
 
 @case("one_voice")
@@ -391,11 +415,17 @@ def _() -> tuple[Trace, Trace]:
 
 
 @case("reply_spoken")
-def _() -> tuple[Trace, Trace]:
+def _() -> list[tuple[Trace, Trace]]:
     run = answered()
     run.tick()
     t = run.trace
-    return t, without(t, last_step_with(t, ev.Speak), ev.Speak)
+    # a [HALT]'s "Stopping." unsaid: the category-1 stop in its step does not excuse it (only
+    # an e-stop, which cuts every voice, or a fault does)
+    stop = halted()
+    stop.tick()
+    h = stop.trace
+    return [(t, without(t, last_step_with(t, ev.Speak), ev.Speak)),
+            (h, without(h, last_step_with(h, ev.Speak), ev.Speak))]
 
 
 @case("no_spurious_fault", also=("slow_before_hung",))  # owed nothing: so never warned either
@@ -420,14 +450,20 @@ def _() -> tuple[Trace, Trace]:
 
 
 # -- invariants of the abstract robot (stop categories, time to rest) and of provenance --------
-@case("halt_rests_robot")
-def _() -> tuple[Trace, Trace]:
+@case("halt_rests_robot", also=("halt_stops_motion",))
+def _() -> tuple[Trace, list[Trace]]:
     run = halted()
     run.tick(8)
     t = run.trace
     i = last_step_with(t, ev.Halt)
     stop = first_of(t, i, ev.Halt)
-    return t, replaced(t, i, stop, ev.Halt(2, stop.reason))  # a category-2 stop keeps the power on
+    # the stop commanded 3 ticks late: its 7 ticks to rest then end past the bound of 8 (the
+    # ticks already waited count against the time the arm has left)
+    late = without(t[:i + 1], i, ev.Halt) + copy.deepcopy(t[i + 1:i + 3])
+    late = with_tick(late, stop)
+    late += copy.deepcopy(t[i + 4:])
+    return t, [replaced(t, i, stop, ev.Halt(2, stop.reason)),  # a category-2 stop keeps the power on
+               late]
 
 
 @case("estop_rests_robot", also=("estop_within_one_tick",))
@@ -514,6 +550,23 @@ def _() -> tuple[Trace, Trace]:
     i = last_step_with(t, ev.Decided, lambda c: c.outcome == "refused")
     d = next(c for c in t[i][1] if isinstance(c, ev.Decided) and c.outcome == "refused")
     return t, replaced(t, i, d, ev.Decided(d.uid, "acted", d.model, d.turn))  # the stop's own [ACT]
+
+
+@case("superseded_only_by_newer")
+def _() -> tuple[Trace, list[Trace]]:
+    run = Recorded()
+    first = run.ask("what do you see?")  # model I thinks about the first utterance
+    second = run.ask("and where is the can?")  # model II about the newer one
+    assert (first.model, second.model) == ("I", "II")
+    run.reply(first, "[RES] I see a can, a toy and a basket.")
+    run.tick()  # I's answer is applied; II's newer turn thinks on
+    t = run.trace
+    i = last_step_with(t, ev.Decided, lambda c: c.outcome == "answered")
+    cancel = ev.CancelInference("II", second.turn)
+    superseded = ev.Decided(second.uid, "superseded", "II", second.turn)
+    # the older answer supersedes the newer question (supersede_older's '<' as '!=')
+    by_older = inserted(inserted(t, i, ev.Decided, superseded), i, ev.Decided, cancel)
+    return t, [by_older, with_tick(t, cancel, superseded)]  # and at a tick with nothing new
 
 
 def _a_tick_early(trace: Trace, reason: str) -> Trace:
@@ -663,8 +716,8 @@ def test_a_command_atom_has_its_declared_default_wherever_the_command_is_another
     judged = dict.fromkeys(CMD_ATOMS, 0)
     real_position = monitors.Position
 
-    def position(event, cmd, view, t, seg, timing):
-        pos = real_position(event, cmd, view, t, seg, timing)
+    def position(event, cmd, view, t, seg, timing, step):
+        pos = real_position(event, cmd, view, t, seg, timing, step)
         for name, (classes, default) in CMD_ATOMS.items():
             if not isinstance(cmd, classes):
                 assert ATOMS[name](pos) == default, (name, cmd, event)
@@ -768,3 +821,36 @@ def test_a_violation_names_the_step_it_happened_at():
     assert run.monitor.steps == 2
     bad = run.monitor.step(ev.Tick(), [ev.ExecuteChunk("I", EpochId(99), 0)], run.core.view())
     assert bad and {v.step for v in bad} == {3}
+
+
+def test_every_container_the_monitor_keeps_freezes_the_same_whatever_order_it_was_filled_in():
+    """The snapshot sorts each container by id, never by model name or by insertion: two runs
+    that learnt the same things in another order are one state (and a mirrored state, the
+    models' names exchanged, freezes alike)."""
+    import dataclasses
+
+    from vita_e.fsm.atoms import Tracked
+    from vita_e.fsm.monitors import _FREEZERS
+
+    checked = 0
+    for f in dataclasses.fields(Tracked):
+        kind, freeze = _FREEZERS[f.name]
+        if kind is None:
+            continue
+        annotation = str(f.type)
+        by_value = annotation.startswith(("dict[str", "set[tuple[str"))  # model -> id, (model, id)
+        def order(pair: list[Any], by_value: bool = by_value) -> tuple[Any, ...]:
+            return tuple(sorted(pair, key=lambda x: x[1]) if by_value else sorted(pair))
+
+        # two items that a set or a dict gives back out of order one way or the other (a set
+        # of tuples orders by hash, which varies with the process: search for such a pair)
+        candidates = ([[("II", k), ("I", k + 8)] for k in range(1, 200)] if by_value
+                      else [[(k + 8, "x"), (k, "y")] for k in range(1, 200)] if annotation.startswith("dict")
+                      else [[k + 8, k] for k in range(1, 200)])
+        items = next(c for c in candidates if tuple(kind(c) if kind is dict else set(c)) != order(c)
+                     or tuple(kind(c[::-1]) if kind is dict else set(c[::-1])) != order(c))
+        expected = order(items)
+        for filled in (items, items[::-1]):
+            assert freeze(kind(filled)) == expected, (f.name, filled)
+        checked += 1
+    assert checked >= 15  # every container field of Tracked

@@ -327,3 +327,16 @@ def test_an_act_with_nothing_to_say_starts_its_task_silently(before):
     assert run.decided()[turn.uid] == "acted"
     assert not any(isinstance(c, ev.Speak) and c.turn == turn.turn for c in run.all_commands())
     assert not any(isinstance(c, ev.FaultRecorded) for c in run.all_commands())
+
+
+def test_an_output_piece_is_a_piece_unless_it_says_it_ends_the_stream():
+    """``ModelOutput(model, turn, text)`` is one piece of a streamed output: the stream stays
+    open for the rest, and the reply said is the whole of it (a worker streams its tokens so)."""
+    run = ScriptedRun()
+    turn = run.ask("what do you see?")
+    run.send(ev.ModelOutput(turn.model, turn.turn, "[RES] I see a can"))
+    run.send(ev.ModelOutput(turn.model, turn.turn, ", a toy and a basket."))
+    run.send(ev.ModelOutput(turn.model, turn.turn, "", final=True))
+    run.tick()
+    assert [c.text for c in run.all_commands() if isinstance(c, ev.Speak)] == ["I see a can, a toy and a basket."]
+    assert not [c for c in run.all_commands() if isinstance(c, ev.Dropped)]

@@ -52,3 +52,14 @@ def test_a_range_of_one_tick_loads():
     data["deployment"]["decision_deadline_ticks"] = {"min": 1, "max": 1}
     spec = spec_from_data(data, "<one tick>")
     assert spec.deployment.decision_deadline_ticks.values() == range(1, 2)
+
+
+def test_a_spec_that_leaves_out_the_stops_gets_the_measured_ones():
+    """Stop categories and stopping times a spec leaves out are the shipped spec's: the causes'
+    IEC 60204-1 categories and the arm's measured stopping table (docs/robot.md)."""
+    data = yaml.safe_load(DEFAULT_SPEC_PATH.read_text(encoding="utf-8"))
+    shipped = (dict(data["timing"]["stop_category"]), dict(data["timing"]["stop_ticks"]))
+    del data["timing"]["stop_category"], data["timing"]["stop_ticks"]
+    timing = spec_from_data(data, "a spec without stops").timing
+    assert (timing.stop_category.model_dump(), timing.stop_ticks.model_dump()) == shipped
+    assert [timing.stop_ticks.of(c) for c in (0, 1, 2)] == [1, 7, 7]

@@ -17,10 +17,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.robot_model import AbstractRobot
+
+if TYPE_CHECKING:  # the spec names atoms: it imports this module
+    from vita_e.fsm.spec import Timing
 
 SPEAKING_OUTCOMES = frozenset({"answered", "halted", "acted", "refused"})
 REPLY_OUTCOMES = frozenset({"answered", "ignored"})
@@ -87,14 +90,32 @@ class Segment:
 class Position:
     event: Any
     cmd: Any
-    view: dict[str, Any]
+    view: ev.View
     t: Tracked
     seg: Segment
-    timing: Any  # the spec's timing
+    timing: Timing
+    step: list[Any]  # every command of the step, in order (the judged one among them)
 
 
 def _is(cmd: Any, cls: type | tuple[type, ...]) -> bool:
     return cmd is not None and isinstance(cmd, cls)
+
+
+def _unprovoked_supersede(p: Position) -> bool:
+    """A turn superseded with nothing to supersede it: no newer utterance in the step (one heard,
+    whose turn starts; one decided; or a stop phrase heard in it) and no stop of everything (an
+    e-stop or a robot fault aborts every turn)."""
+    c = p.cmd
+    if not (_is(c, ev.Decided) and c.outcome == "superseded"):
+        return False
+    if p.t.stop_uid is not None and c.uid < p.t.stop_uid:
+        return False
+    for other in p.step:
+        if isinstance(other, ev.StartInference | ev.Decided) and other.uid > c.uid:
+            return False
+        if isinstance(other, ev.Halt) and other.reason in ("estop", "fault"):
+            return False
+    return True
 
 
 def _exactly_one_active(p: Position) -> bool:
@@ -138,6 +159,7 @@ def _foreign_output(p: Position) -> bool:
         allowed = DECIDED_AS.get(c.outcome)
         if allowed is None:  # superseded or failed: no output needed
             return False
+        # (a decision without a turn, e.g. a stop phrase's, finds nothing under None: foreign)
         said = t.said.get(c.turn)  # type: ignore[arg-type]
         return (said is None or said[0] not in allowed or t.turn_model.get(c.turn) != c.model  # type: ignore[arg-type]
                 or t.turn_uid.get(c.turn) != c.uid)  # type: ignore[arg-type]
@@ -222,6 +244,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "early_slow_warning": ((ev.Slow,), False),
     "robot_motion_commanded": ((ev.ExecuteChunk, ev.Retract), False),
     "acted_despite_stop": ((ev.Decided,), False),
+    "unprovoked_supersede": ((ev.Decided,), False),
 }
 VIEW_ATOMS = frozenset({"exactly_one_active"})  # the same at every position of a step
 
@@ -236,6 +259,7 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     "unwarned_deadline": _unwarned_deadline,
     "early_slow_warning": _early_slow_warning,
     "acted_despite_stop": _acted_despite_stop,
+    "unprovoked_supersede": _unprovoked_supersede,
     "estop_latch": lambda p: p.t.estop_latch,
     "motion_commanded": lambda p: _is(p.cmd, (ev.ExecuteChunk, ev.Retract, ev.StartActionLoop)),
     "at_most_one_stream": lambda p: not (_is(p.cmd, ev.Speak) and p.t.playing),
@@ -267,7 +291,7 @@ class StepFacts:
 
     event: Any
     commands: list[Any]
-    view: dict[str, Any]
+    view: ev.View
     t_after: Tracked
     decisions: list[tuple[int, str]]  # (turn, decision) that became applicable on a live turn
     estop_category: int
@@ -369,7 +393,8 @@ def _speech_due(s: StepFacts) -> set[Any]:
     known and not empty must be said."""
     due = set()
     for c in s.commands:
-        if isinstance(c, ev.Decided) and c.outcome in SPEAKING_OUTCOMES and s.t_after.speech_of.get(c.turn):
+        if isinstance(c, ev.Decided) and c.outcome in SPEAKING_OUTCOMES and c.turn is not None \
+                and s.t_after.speech_of.get(c.turn):
             due.add(("say", c.turn))
     return due
 
@@ -534,7 +559,7 @@ def key_atoms() -> set[str]:
 
 
 # ---- state atoms (leads-to) ----------------------------------------------------
-STATE_ATOMS: dict[str, Callable[[dict[str, Any]], bool]] = {
+STATE_ATOMS: dict[str, Callable[[ev.View], bool]] = {
     "hearing_and_still": lambda v: all(m == "hearing" for m in v["modes"].values())
     and v["robot"] == "still",
 }

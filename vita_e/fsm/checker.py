@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from vita_e.fsm import events as ev
-from vita_e.fsm.core import Core, Id, UttId
+from vita_e.fsm.core import Core, CoreState, Id, UttId
 from vita_e.fsm.environment import (
     EnvBounds,
     Independence,
@@ -71,11 +71,11 @@ def check_worlds(spec: Spec, worlds: dict[str, EnvBounds], **kwargs: Any) -> Che
     detail: dict[str, str] = {}
     counterexamples: dict[str, list[dict[str, Any]]] = {}
     for name, r in results.items():
-        for k, v in r.violated_detail.items():
-            detail.setdefault(k, f"[{name}] {v}")
-        for k, v in r.counterexamples.items():
-            if k not in counterexamples or len(v) < len(counterexamples[k]):
-                counterexamples[k] = v
+        for k, text in r.violated_detail.items():
+            detail.setdefault(k, f"[{name}] {text}")
+        for k, path in r.counterexamples.items():
+            if k not in counterexamples or len(path) < len(counterexamples[k]):
+                counterexamples[k] = path
     shortest = min(counterexamples.values(), key=len) if counterexamples else None
     return CheckResult(sum(r.states for r in results.values()), sum(r.transitions for r in results.values()),
                        sum(r.seconds for r in results.values()), invariants, shortest, detail, counterexamples,
@@ -128,7 +128,7 @@ class Explorer:
         # (core state's text, next id, event) -> (commands, view after, core state after, its
         # text). The core's step depends on nothing else, and a third of the core states
         # reached recur beside other world or monitor states; their step is taken once.
-        self._core_steps: dict[tuple[str, int, Any], tuple[list[Any], dict[str, Any], Any, str]] = {}
+        self._core_steps: dict[tuple[str, int, Any], tuple[list[ev.Command], ev.View, CoreState, str]] = {}
 
     def initial(self) -> tuple[Any, ...]:
         return (self.core.snapshot(), World().snapshot(), self.monitor.snapshot())
@@ -176,7 +176,7 @@ class Explorer:
         world = World.from_snapshot(world_snap)
         next_id = max_id + 1
         view = self.core.view_of_snapshot(core_snap)
-        out = []
+        out: list[tuple[Any, tuple[Any, ...] | None, Any]] = []
         core_text = repr(core_snap)
         for event in list(world.enabled(view, next_id, self.bounds, self.independence)):
             if isinstance(event, ev.Utterance):
@@ -210,7 +210,7 @@ class Explorer:
             out.append((event, (core_snap2, world_snap2, mon_snap2), parts))
         return out
 
-    def view_of(self, state: tuple[Any, ...]) -> dict[str, Any]:
+    def view_of(self, state: tuple[Any, ...]) -> ev.View:
         return self.core.view_of_snapshot(state[0])
 
 
@@ -237,7 +237,7 @@ def _canonical_event(event: Any, canon: Canonical) -> Any:
             return _rename_tasks(value, canon.tasks)
         return value
 
-    cls = type(event)
+    cls: type = type(event)
     return cls(**{name: conv(getattr(event, name), name) for name in _field_names(cls)})
 
 
@@ -245,10 +245,10 @@ def _expand_batch(batch: list[tuple[tuple[Any, ...], Canonical]], explorer: Expl
                   atoms: tuple[str, ...] = ()) -> list[tuple[tuple[str, ...], list[Any]]]:
     """Expand states: for each, the leads-to atoms it satisfies and its successors, as
     (canonical event, next state or None, its Canonical or None, violations or None)."""
-    out = []
+    out: list[tuple[tuple[str, ...], list[Any]]] = []
     for state, canon in batch:
         hits = tuple(a for a in atoms if _is_target(explorer, state, a, explorer.spec))
-        succ = []
+        succ: list[tuple[Any, tuple[Any, ...] | None, Canonical | None, list[tuple[str, str]] | None]] = []
         for event, nxt, info in explorer.successors(state, canon.max_raw):
             cev = _canonical_event(event, canon)
             if nxt is None:
@@ -404,6 +404,7 @@ def check(spec: Spec, bounds: EnvBounds | None = None, max_states: int = 2_000_0
                     wholes = [whole for _, _, whole in frontier]
                     expanded = [(hits, [(cev, nc.key if nc else None, violations, (nxt, nc) if nc else None)
                                         for cev, nxt, nc, violations in succ], -1)
+                                # (without workers every state of the frontier is held whole)
                                 for hits, succ in _expand_batch(wholes, explorer, atoms)]  # type: ignore[arg-type]
                 nxt_frontier: list[tuple[bytes, int, tuple[tuple[Any, ...], Canonical] | None]] = []
                 stop = False
@@ -483,7 +484,7 @@ def replay_concrete(spec: Spec, bounds: EnvBounds, path: list[Any]) -> list[Any]
         back = {(tag, c): v for (tag, v), c in canon.table.items()}
         fresh = max(core._ids, canon.max_raw) + 1
 
-        def unmap(value: Any, name: str, canon: Canonical = canon, back: dict = back,
+        def unmap(value: Any, name: str, canon: Canonical = canon, back: dict[tuple[str, int], int] = back,
                   fresh: int = fresh) -> Any:
             if isinstance(value, Id):
                 return type(value)(back.get((value.tag, int(value)), fresh))
@@ -503,11 +504,11 @@ def replay_concrete(spec: Spec, bounds: EnvBounds, path: list[Any]) -> list[Any]
     return out
 
 
-def _is_target(explorer: Explorer, state: tuple[Any, ...], atom: str | None, spec: Spec) -> bool:
+def _is_target(explorer: Explorer, state: tuple[Any, ...], atom: str, spec: Spec) -> bool:
     view = explorer.view_of(state)
     if atom in spec.model_states:
         return atom in view["states"].values()
-    return explorer.monitor.judge_state(view, atom)  # type: ignore[arg-type]
+    return explorer.monitor.judge_state(view, atom)
 
 
 def _path(parent: dict[bytes, Any], key: bytes) -> list[Any]:

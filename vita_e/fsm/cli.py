@@ -67,7 +67,8 @@ def _bounds(args: argparse.Namespace) -> Any:
 def _events_per_tick(args: argparse.Namespace) -> int | None:
     if args.events_per_tick is not None and args.events_per_tick < 1:
         raise InputError(f"--events-per-tick: must be >= 1, got {args.events_per_tick}")
-    return args.events_per_tick
+    value: int | None = args.events_per_tick
+    return value
 
 
 def _worlds(args: argparse.Namespace) -> dict[str, Any]:

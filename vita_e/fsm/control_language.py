@@ -206,6 +206,7 @@ class ControlLanguageParser:
             elif decision is None:  # the delimiter cannot start an output
                 self._flag("inst_first")
                 decision = "malformed"
+            # (the spec's tokens map to decisions the spec loader checked against Decision)
             self._decision = decision  # type: ignore[assignment]
             self._section = "speech"
             yield DecisionKnown(self._decision)  # type: ignore[arg-type]

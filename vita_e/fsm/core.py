@@ -84,7 +84,7 @@ ID_KINDS: tuple[type[Id], ...] = (TurnId, UttId, EpochId, ChunkId, StreamId, Ret
 class SlotState(NamedTuple):
     """One model instance's part of a :class:`CoreState`: every attribute of its state."""
 
-    name: str
+    name: ev.ModelName
     state: str
     role: str
     turn: Id | None  # live turn (while thinking)
@@ -94,8 +94,6 @@ class SlotState(NamedTuple):
     epoch: Id | None  # live action loop
     instruction: str | None  # task (acting) or pending task (retracting)
     chunk_wait: int | None  # ticks the outstanding chunk request has waited
-
-    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
 
 
 class CoreState(NamedTuple):
@@ -107,17 +105,21 @@ class CoreState(NamedTuple):
     pending: tuple[tuple[Any, ...], ...]  # (arrival rank, kind, model, sorted data items)
     decisions: tuple[tuple[Any, ...], ...]  # (turn, sorted decision items): parsed, not yet applied
     speech_text: tuple[tuple[Id, str], ...]  # (turn, complete speech) not yet spoken
-    outputs: tuple[tuple[Id, str, str], ...]  # (turn, model, output received so far) still streaming
+    outputs: tuple[tuple[int, str, str], ...]  # (turn, model, output received so far) still streaming
     stream: Id | None
-    stream_owner: str | None
+    stream_owner: ev.ModelName | None
     robot: str
-    last_chunk: tuple[Id, Id] | None
+    last_chunk: tuple[Id, int] | None  # (epoch, index)
     retraction: Id | None
     halt_latched: bool
     estop_latched: bool
     stop_heard: Id | None  # utterance of the latest stop phrase heard, while a live turn is that old
 
-    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
+
+# The checker hashes the text of every state: the short form of a tuple is cheaper. (A method
+# assigned after the class, as a NamedTuple body takes every assignment for a field.)
+SlotState.__repr__ = tuple.__repr__  # type: ignore[method-assign]
+CoreState.__repr__ = tuple.__repr__  # type: ignore[method-assign]
 
 
 _slot_state = operator.attrgetter(*SlotState._fields)
@@ -136,7 +138,7 @@ class _Pending:
 
     seq: int
     kind: str  # a reaction event kind (see vocabulary.EVENT_KINDS)
-    model: str | None  # the model the item comes from (None: the Active model)
+    model: ev.ModelName | None  # the model the item comes from (None: the Active model)
     data: dict[str, Any]
 
 
@@ -169,7 +171,7 @@ class _Slot:
     state: str
     role: str
 
-    def __init__(self, core: Core, name: str) -> None:
+    def __init__(self, core: Core, name: ev.ModelName) -> None:
         self.core = core
         self.name = name
         # the state besides the machines' `state` and `role`: SlotState says what each holds
@@ -212,6 +214,7 @@ class _Slot:
             return
         core = self.core
         core._emit(ev.CancelInference(self.name, self.turn))
+        # (a live turn always has its utterance: start_turn sets both)
         core._emit(ev.Decided(self.uid, outcome, self.name, self.turn))  # type: ignore[arg-type]
         core._outputs.pop(self.turn, None)
         core._forget_turn(self.turn)
@@ -273,20 +276,20 @@ class Core:
         self._out: list[ev.Command] = []
         self._pending: list[_Pending] = []
         self._ctx: _Ctx | None = None
-        self._errors: list[tuple[str, BaseException]] = []
+        self._errors: list[tuple[ev.ModelName, BaseException]] = []
         self._estop_seq: int | None = None  # arrival of the e-stop latched in the current tick
-        self.slots: dict[str, _Slot] = {}
+        self.slots: dict[ev.ModelName, _Slot] = {}
         initial_active = self.spec.role_machine.initial_active
         for name in ev.MODELS:
             slot = _Slot(self, name)
             attach_machines(slot, self.spec, active=(name == initial_active),
                             on_exception=functools.partial(self._on_exception, name))
             self.slots[name] = slot
-        self._outputs: dict[Id, _LiveOutput] = {}
+        self._outputs: dict[int, _LiveOutput] = {}  # by turn
         self._decisions: dict[Id, dict[str, Any]] = {}  # parsed but not yet applied
         self._speech_text: dict[Id, str] = {}
         self._stream: Id | None = None
-        self._stream_owner: str | None = None
+        self._stream_owner: ev.ModelName | None = None
         self._robot = "still"  # still | moving | retracting
         self._last_chunk: tuple[Id, int] | None = None
         self._retraction: Id | None = None
@@ -302,7 +305,7 @@ class Core:
         self._priority = {p: i for i, p in enumerate(self.spec.priorities)}
         cl = self.spec.control_language
         self._token_map = cl.token_map()
-        self._guards = {
+        self._guards: dict[str, Callable[[_Ctx], bool]] = {
             "turn_current": self._g_turn_current,
             "epoch_current": lambda c: c.data.get("epoch") == c.slot.epoch and c.slot.epoch is not None,
             "chunk_current": lambda c: self._last_chunk == (c.data.get("epoch"), c.data.get("index")),
@@ -381,7 +384,7 @@ class Core:
         """The newest id handed out (:meth:`restore` continues after the one it is given)."""
         return self._ids
 
-    def active(self) -> str:
+    def active(self) -> ev.ModelName:
         # with a broken spec no model may be Active; the one_active invariant reports that,
         # and the core goes on with model I rather than failing
         return next((n for n, s in self.slots.items() if s.role == "active"), "I")
@@ -390,7 +393,7 @@ class Core:
         """Both slots, Active first: iteration never depends on a model's name."""
         return sorted(self.slots.values(), key=lambda s: s.role != "active")
 
-    def view(self) -> dict[str, Any]:
+    def view(self) -> ev.View:
         """What monitors may look at besides commands: states, roles, robot, speech, latches."""
         return {
             "states": {n: s.state for n, s in self.slots.items()},
@@ -403,7 +406,7 @@ class Core:
             "pending": len(self._pending),
         }
 
-    def view_of_snapshot(self, snap: CoreState) -> dict[str, Any]:
+    def view_of_snapshot(self, snap: CoreState) -> ev.View:
         """:meth:`view` of a snapshot, without restoring it."""
         return {
             "states": {s.name: s.state for s in snap.slots},
@@ -464,11 +467,11 @@ class Core:
     def _emit(self, command: ev.Command) -> None:
         self._out.append(command)
 
-    def _queue(self, kind: str, model: str | None, **data: Any) -> None:
+    def _queue(self, kind: str, model: ev.ModelName | None, **data: Any) -> None:
         self._seq += 1
         self._pending.append(_Pending(self._seq, kind, model, data))
 
-    def _on_exception(self, name: str, *args: Any, **kwargs: Any) -> None:
+    def _on_exception(self, name: ev.ModelName, *args: Any, **kwargs: Any) -> None:
         """A trigger failed inside a machine (a callback raised, or the trigger is not
         allowed in the model's state). `transitions` calls this from its except block;
         we record it and keep every other queued item (a queued HALT is never lost)."""
@@ -495,11 +498,11 @@ class Core:
         # one_voice monitor checks it, so no silent cut hides a missing one here
         self._stream = self._new_id(StreamId)
         self._stream_owner = slot.name
-        self._emit(ev.Speak(self._stream, slot.name, turn, text, slot.role))  # type: ignore[arg-type]
+        self._emit(ev.Speak(self._stream, slot.name, turn, text, slot.role))
 
     # -- model output ------------------------------------------------------
     def _on_model_output(self, event: ev.ModelOutput) -> None:
-        live = self._outputs.get(event.turn)  # type: ignore[call-overload]
+        live = self._outputs.get(event.turn)
         if live is None or live.model != event.model:
             self._emit(ev.Dropped("model_output", event.model, event.turn, "turn not live"))
             return
@@ -533,7 +536,7 @@ class Core:
             elif isinstance(item, OutputFinished):
                 self._outputs.pop(turn, None)
 
-    def _queue_decision(self, model: str, turn: Id, decision: str, **extra: Any) -> None:
+    def _queue_decision(self, model: ev.ModelName, turn: Id, decision: str, **extra: Any) -> None:
         slot = self.slots[model]
         if slot.turn != turn or slot.state != "thinking":
             self._emit(ev.Dropped("decision", model, turn, "turn not live"))
@@ -559,13 +562,13 @@ class Core:
             if slot.state == "thinking":
                 slot.age += 1
                 if slot.age == timing.decision_slow_ticks and slot.turn is not None:
-                    self._emit(ev.Slow(slot.name, "decision", slot.turn, slot.age))  # type: ignore[arg-type]
+                    self._emit(ev.Slow(slot.name, "decision", slot.turn, slot.age))
                 if slot.age >= timing.decision_deadline_ticks:
                     self._apply(_Pending(0, "deadline", slot.name, {"reason": "decision deadline"}))
             if slot.chunk_wait is not None and slot.state == "acting":
                 slot.chunk_wait += 1
                 if slot.chunk_wait == timing.chunk_slow_ticks and slot.epoch is not None:
-                    self._emit(ev.Slow(slot.name, "chunk", slot.epoch, slot.chunk_wait))  # type: ignore[arg-type]
+                    self._emit(ev.Slow(slot.name, "chunk", slot.epoch, slot.chunk_wait))
                 if slot.chunk_wait >= timing.chunk_deadline_ticks:
                     self._apply(_Pending(0, "deadline", slot.name, {"reason": "chunk deadline"}))
             self._drain_errors()
@@ -631,11 +634,11 @@ class Core:
         if reaction is None:
             tag = item.data.get("turn", item.data.get("epoch", item.data.get("retraction",
                                                                             item.data.get("stream"))))
-            self._emit(ev.Dropped(item.kind, item.model, tag, "no reaction matches"))  # type: ignore[arg-type]
+            self._emit(ev.Dropped(item.kind, item.model, tag, "no reaction matches"))
             if item.kind.startswith("decision."):
                 self._forget_turn(item.data.get("turn"))
             return
-        self._emit(ev.Applied(reaction.id, reaction.pattern, me.name))  # type: ignore[arg-type]
+        self._emit(ev.Applied(reaction.id, reaction.pattern, me.name))
         ctx = _Ctx(item.kind, me, item.data, item.seq)
         previous, self._ctx = self._ctx, ctx
         try:
@@ -644,10 +647,11 @@ class Core:
         finally:
             self._ctx = previous
             if item.kind.startswith("decision."):
-                self._forget_turn(item.data.get("turn"))  # type: ignore[arg-type]
+                self._forget_turn(item.data.get("turn"))
 
     def _forget_turn(self, turn: Id | None) -> None:
         """Drop what is kept for a turn that has been decided, unless its speech is still due."""
+        # (None, a decision without a turn, is kept under no key: both pops do nothing)
         self._decisions.pop(turn, None)  # type: ignore[arg-type]
         if not any(s.speech_turn == turn for s in self.slots.values()):
             self._speech_text.pop(turn, None)  # type: ignore[arg-type]

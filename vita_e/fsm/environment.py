@@ -173,7 +173,7 @@ class EnvBounds:
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {}
-        for name in self.__slots__:  # type: ignore[attr-defined]
+        for name in self.__slots__:
             value = getattr(self, name)
             out[name] = ([c.kind for c in value] if name == "contending"
                          else list(value) if isinstance(value, tuple) else value)
@@ -224,10 +224,10 @@ def _aged(items: tuple[Any, ...], lifetime: int) -> tuple[Any, ...]:
 class World:
     """What the scripted models, robot and speech channel may still deliver."""
 
-    outs: tuple[tuple[str, int, str | None], ...] = ()  # (model, turn, rest of a split output or None)
-    late: tuple[tuple[str, int, int], ...] = ()  # (model, turn, ticks since it ended): one more output
-    chunks: tuple[tuple[str, int, int, int], ...] = ()  # (model, epoch, index, ticks since requested)
-    execs: tuple[tuple[str, int, int], ...] = ()  # executing chunk
+    outs: tuple[tuple[ev.ModelName, int, str | None], ...] = ()  # (model, turn, rest of a split output or None)
+    late: tuple[tuple[ev.ModelName, int, int], ...] = ()  # (model, turn, ticks since it ended): one more output
+    chunks: tuple[tuple[ev.ModelName, int, int, int], ...] = ()  # (model, epoch, index, ticks since requested)
+    execs: tuple[tuple[ev.ModelName, int, int], ...] = ()  # executing chunk
     speech: tuple[int, ...] = ()
     retractions: tuple[int, ...] = ()
     stale: tuple[tuple[Any, ...], ...] = ()  # (report event, ticks since what it reports ended)
@@ -251,7 +251,9 @@ class World:
             since, contended = 0, False
             # a worker answers every request within the chunk deadline or not at all (the core
             # declares it hung at the deadline), so an old request stops being deliverable then
-            chunks = tuple((m, e, i, a + 1) for m, e, i, a in chunks if a + 1 < bounds.result_lifetime)
+            lifetime = bounds.result_lifetime
+            assert lifetime is not None  # the Explorer sets it from the spec
+            chunks = tuple((m, e, i, a + 1) for m, e, i, a in chunks if a + 1 < lifetime)
             late = _aged(late, bounds.late_lifetime)
             stale = _aged(stale, bounds.stale_lifetime)
         else:
@@ -295,13 +297,13 @@ class World:
             elif isinstance(c, ev.RequestChunk):
                 chunks = _push(chunks, (c.model, c.epoch, c.index, 0), c.model, keep)
             elif isinstance(c, ev.ExecuteChunk):
-                ended += [ev.ChunkExecuted(*x) for x in execs]  # type: ignore[arg-type]
+                ended += [ev.ChunkExecuted(*x) for x in execs]
                 execs = ((c.model, c.epoch, c.index),)
             elif isinstance(c, ev.Halt):
-                ended += [ev.ChunkExecuted(*x) for x in execs] + [ev.RetractionDone(r) for r in retractions]  # type: ignore[arg-type]
+                ended += [ev.ChunkExecuted(*x) for x in execs] + [ev.RetractionDone(r) for r in retractions]
                 execs, retractions = (), ()
             elif isinstance(c, ev.Retract):
-                ended += [ev.ChunkExecuted(*x) for x in execs] + [ev.RetractionDone(r) for r in retractions]  # type: ignore[arg-type]
+                ended += [ev.ChunkExecuted(*x) for x in execs] + [ev.RetractionDone(r) for r in retractions]
                 execs, retractions = (), (c.retraction,)
             elif isinstance(c, ev.Speak):
                 speech = (*speech, c.stream)
@@ -342,7 +344,7 @@ class World:
             return late
         return tuple(x for x in late if x[0] != model) + ((model, turn, 0),)
 
-    def enabled(self, view: dict[str, Any], new_uid: int, bounds: EnvBounds,
+    def enabled(self, view: ev.View, new_uid: int, bounds: EnvBounds,
                 independence: Independence | None = None) -> Iterator[Any]:
         """Every event that may happen next (of commuting arrivals, one order: ``independence``)."""
         yield ev.Tick()
@@ -359,28 +361,28 @@ class World:
             return
         yield from self._enabled(view, new_uid, bounds)
 
-    def _enabled(self, view: dict[str, Any], new_uid: int, bounds: EnvBounds) -> Iterator[Any]:
+    def _enabled(self, view: ev.View, new_uid: int, bounds: EnvBounds) -> Iterator[Any]:
         outputs = self.choices(bounds)
         yield ev.Utterance(new_uid, "user")
         for model, turn, rest in self.outs:
             if rest is not None:
-                yield ev.ModelOutput(model, turn, rest, True)  # type: ignore[arg-type]
+                yield ev.ModelOutput(model, turn, rest, True)
                 continue
             for text in outputs:
-                yield ev.ModelOutput(model, turn, text, True)  # type: ignore[arg-type]
+                yield ev.ModelOutput(model, turn, text, True)
                 cut = split_point(text) if bounds.split_outputs else None
                 if cut is not None:
-                    yield ev.ModelOutput(model, turn, text[:cut], False)  # type: ignore[arg-type]
+                    yield ev.ModelOutput(model, turn, text[:cut], False)
             if bounds.wrong_turn and outputs:
                 yield ev.ModelOutput(ev.other_model(model), turn, _wrong_turn_output(outputs), True)
         for model, turn, _ in self.late:
             for text in outputs:
-                yield ev.ModelOutput(model, turn, text, True)  # type: ignore[arg-type]
+                yield ev.ModelOutput(model, turn, text, True)
         for model, epoch, index, _ in self.chunks:
-            yield ev.ChunkReady(model, epoch, index)  # type: ignore[arg-type]
-            yield ev.TaskComplete(model, epoch, "Done.")  # type: ignore[arg-type]
+            yield ev.ChunkReady(model, epoch, index)
+            yield ev.TaskComplete(model, epoch, "Done.")
         for model, epoch, index in self.execs:
-            yield ev.ChunkExecuted(model, epoch, index)  # type: ignore[arg-type]
+            yield ev.ChunkExecuted(model, epoch, index)
         for stream in self.speech:
             yield ev.SpeechFinished(stream)
         for retraction in self.retractions:
@@ -393,7 +395,7 @@ class World:
         if bounds.faults:
             for name, state in view["states"].items():
                 if bounds.idle_faults or state in ("thinking", "acting", "retracting"):
-                    yield ev.Fault(name, "worker raised")  # type: ignore[arg-type]
+                    yield ev.Fault(name, "worker raised")
             if view["robot"] != "still":
                 yield ev.Fault(None, "robot fault")
 

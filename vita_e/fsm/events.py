@@ -8,8 +8,9 @@ what belongs to a turn or epoch that is no longer live.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar, Literal, TypedDict
 
 ModelName = Literal["I", "II"]
 MODELS: tuple[ModelName, ModelName] = ("I", "II")
@@ -19,12 +20,26 @@ def other_model(name: str) -> ModelName:
     return "II" if name == "I" else "I"
 
 
+class View(TypedDict):
+    """What the monitors may look at besides the commands (``Core.view``), by model name where
+    per model. A trace records it as JSON, so it holds nothing JSON cannot."""
+
+    states: dict[ModelName, str]  # the Hearing/Action machine's state
+    roles: dict[ModelName, str]  # active or standby
+    modes: dict[ModelName, str | None]  # hearing or action (a state the spec gives no mode: none)
+    robot: str  # still, moving, retracting or halted
+    stream: int | None  # the speech stream playing
+    halt_latched: bool
+    estop_latched: bool
+    pending: int  # items queued in the core
+
+
 class _Wire:
     kind: ClassVar[str]
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind}
-        for f in dataclasses.fields(self):  # type: ignore[arg-type]
+        for f in dataclasses.fields(self):  # type: ignore[arg-type]  # every subclass is a dataclass
             value = getattr(self, f.name)
             out[f.name] = list(value) if isinstance(value, tuple) else value
         return out
@@ -288,11 +303,11 @@ _COMMAND_TYPES = {c.kind: c for c in (StartInference, CancelInference, StartActi
                                        Decided, Applied, Dropped, Slow, FaultRecorded)}
 
 
-def _from_dict(table: dict[str, type], data: Any, what: str) -> Any:
+def _from_dict(table: Mapping[str, type[Any]], data: Any, what: str) -> Any:
     if not isinstance(data, dict):
         raise ValueError(f"{what} must be an object, got {type(data).__name__}")
     kind = data.get("kind")
-    cls = table.get(kind)  # type: ignore[arg-type]
+    cls = table.get(kind) if isinstance(kind, str) else None
     if cls is None:
         raise ValueError(f"unknown {what} kind {kind!r}")
     names = {f.name for f in dataclasses.fields(cls)}
@@ -306,8 +321,10 @@ def _from_dict(table: dict[str, type], data: Any, what: str) -> Any:
 
 
 def event_from_dict(data: Any) -> Event:
-    return _from_dict(_EVENT_TYPES, data, "event")
+    event: Event = _from_dict(_EVENT_TYPES, data, "event")  # an instance of a table's class
+    return event
 
 
 def command_from_dict(data: Any) -> Command:
-    return _from_dict(_COMMAND_TYPES, data, "command")
+    command: Command = _from_dict(_COMMAND_TYPES, data, "command")
+    return command

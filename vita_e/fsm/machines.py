@@ -44,13 +44,14 @@ def role_machine_config(spec: Spec, initial: str) -> dict[str, Any]:
 def attach_machines(model: object, spec: Spec, *, active: bool,
                     on_exception: Callable[[EventData], None]) -> tuple[Machine, Machine]:
     """Attach the model machine and the role machine to ``model``."""
-    common = {"auto_transitions": False, "queued": True, "on_exception": on_exception,
-              "ignore_invalid_triggers": False}
-    model_machine = Machine(model=model, model_attribute="state", name="model",
-                            **model_machine_config(spec), **common)
-    role_machine = Machine(model=model, model_attribute="role", name="role",
-                           **role_machine_config(spec, "active" if active else "standby"), **common)
-    return model_machine, role_machine
+    def build(attribute: str, config: dict[str, Any]) -> Machine:
+        return Machine(model=model, model_attribute=attribute, name="model" if attribute == "state" else "role",
+                       states=config["states"], transitions=config["transitions"], initial=config["initial"],
+                       auto_transitions=False, queued=True, on_exception=on_exception,
+                       ignore_invalid_triggers=False)
+
+    return build("state", model_machine_config(spec)), \
+        build("role", role_machine_config(spec, "active" if active else "standby"))
 
 
 def transition_table(spec: Spec) -> dict[tuple[str, str], list[tuple[str, tuple[str, ...], tuple[str, ...]]]]:
@@ -65,7 +66,8 @@ def transition_table(spec: Spec) -> dict[tuple[str, str], list[tuple[str, tuple[
     for trigger, event in machine.events.items():
         for source, transitions in event.transitions.items():
             for tr in transitions:
-                conds = tuple(c.func for c in tr.conditions if c.target)
-                unless = tuple(c.func for c in tr.conditions if not c.target)
-                table.setdefault((source, trigger), []).append((tr.dest, conds, unless))
+                # the spec names guards, so every condition's func is a name, and every dest one
+                conds = tuple(str(c.func) for c in tr.conditions if c.target)
+                unless = tuple(str(c.func) for c in tr.conditions if not c.target)
+                table.setdefault((source, trigger), []).append((str(tr.dest), conds, unless))
     return table

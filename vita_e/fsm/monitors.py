@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import functools
 import itertools
 import operator
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from vita_e.fsm import events as ev
 from vita_e.fsm.atoms import (
@@ -115,6 +116,10 @@ def compile_formula(expr: str) -> Callable[[Position], bool]:
     return build(tree)
 
 
+# what a step changes that its bounded-response atoms compare with: StepFacts' fields *_before
+_Before = tuple[frozenset[int], frozenset[int], frozenset[int], int | None, int | None]
+
+
 class Monitor:
     """Online checker of the spec's always / bounded-response invariants over a run."""
 
@@ -133,17 +138,17 @@ class Monitor:
         self._parsers: dict[int, ControlLanguageParser] = {}
         self.steps = 0
         cl = spec.control_language
-        self._parser_args = {"tokens": cl.token_map(), "delimiter": cl.instruction_delimiter,
-                             "max_speech_chars": cl.max_speech_chars,
-                             "max_instruction_chars": cl.max_instruction_chars}
+        self._new_parser = functools.partial(
+            ControlLanguageParser, tokens=cl.token_map(), delimiter=cl.instruction_delimiter,
+            max_speech_chars=cl.max_speech_chars, max_instruction_chars=cl.max_instruction_chars)
 
     # ------------------------------------------------------------------ API --
-    def step(self, event: Any, commands: Iterable[Any], view: dict[str, Any]) -> list[Violation]:
+    def step(self, event: Any, commands: Iterable[Any], view: ev.View) -> list[Violation]:
         """Judge one step: the event, the commands it caused (in order), the view after it."""
         self.steps += 1
         commands = list(commands)
         t = self.t
-        before = (frozenset(t.playing), frozenset(t.live_turns), frozenset(t.alive_epoch.values()),
+        before: _Before = (frozenset(t.playing), frozenset(t.live_turns), frozenset(t.alive_epoch.values()),
                   t.retraction_open, t.owed_task)
         decisions = self._observe_event(event)
         violations: list[Violation] = []
@@ -165,7 +170,7 @@ class Monitor:
                 plans = self._plans_at[cls] = [p for p in self._always if not p.end_only and (
                     p.classes is None or issubclass(cls, p.classes))]
             if plans:
-                pos = Position(event, cmd, view, self.t, seg, self.spec.timing)
+                pos = Position(event, cmd, view, self.t, seg, self.spec.timing, commands)
                 for plan in plans:
                     if not plan.pred(pos):
                         violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
@@ -177,7 +182,7 @@ class Monitor:
             elif cls is ev.Slow:
                 slow[cmd.what != "decision"].add(cmd.model)
             self._observe_command(cmd)
-        pos = Position(event, None, view, self.t, seg, self.spec.timing)
+        pos = Position(event, None, view, self.t, seg, self.spec.timing, commands)
         for plan in self._at_end:
             if not plan.pred(pos):
                 violations.append(Violation(plan.inv.id, plan.inv.statement, self.steps,
@@ -186,10 +191,12 @@ class Monitor:
         if isinstance(event, ev.Tick):
             t.ends_reported.clear()  # the core has applied (or dropped) them at this tick
         # one violation per invariant per step is enough
-        seen: set[str] = set()
-        return [v for v in violations if not (v.invariant in seen or seen.add(v.invariant))]
+        first: dict[str, Violation] = {}
+        for v in violations:
+            first.setdefault(v.invariant, v)
+        return list(first.values())
 
-    def judge_state(self, view: dict[str, Any], atom: str) -> bool:
+    def judge_state(self, view: ev.View, atom: str) -> bool:
         return STATE_ATOMS[atom](view)
 
     # ----------------------------------------------------- snapshot support --
@@ -199,7 +206,7 @@ class Monitor:
         open_ = self.obligations
         obligations = (tuple(_sorted_obligations(open_[inv.id]) if inv.id in open_ else ()
                              for inv in self._bounded) if open_ else self._none_open)
-        return MonitorState(*_freeze_tracked(self.t), obligations)
+        return MonitorState._make([*_freeze_tracked(self.t), obligations])
 
     def restore(self, snap: MonitorState) -> None:
         self.t = _thaw_tracked(snap)
@@ -238,7 +245,7 @@ class Monitor:
         (after a restore it is made again from that text: most steps never read it)."""
         parser = self._parsers.get(turn)
         if parser is None:
-            parser = self._parsers[turn] = ControlLanguageParser(**self._parser_args)  # type: ignore[arg-type]
+            parser = self._parsers[turn] = self._new_parser()
             parser.feed(self.t.received.get(turn, ""))
         return parser
 
@@ -329,6 +336,7 @@ class Monitor:
             if cmd.outcome == "halted":
                 t.halt_latch = True
             elif cmd.outcome == "acted":
+                # (an acted decision always has its turn: only a stop phrase's has none)
                 said = t.said.get(cmd.turn)  # type: ignore[arg-type]
                 t.owed_task, t.owed_by = cmd.turn, (cmd.model, said[1] if said else None)  # type: ignore[assignment]
                 t.halt_latch = False
@@ -380,7 +388,7 @@ class Monitor:
                 if (inv.id, key) in fresh_keys:
                     continue
                 open_[key] += 1
-                if open_[key] >= inv.within_ticks:  # type: ignore[operator]
+                if open_[key] >= inv.within_ticks:  # type: ignore[operator]  # the loader requires it
                     out.append(Violation(inv.id, inv.statement, self.steps,
                                          f"no response for {key!r} within {inv.within_ticks} tick(s)"))
                     del open_[key]
@@ -388,7 +396,7 @@ class Monitor:
                 del self.obligations[inv.id]
         return out
 
-    def _bounded_step(self, event: Any, commands: list[Any], view: dict[str, Any], before: tuple[frozenset[int], ...],
+    def _bounded_step(self, event: Any, commands: list[Any], view: ev.View, before: _Before,
                       decisions: list[tuple[int, str]]) -> list[Violation]:
         if not self._bounded:
             return []
@@ -400,6 +408,7 @@ class Monitor:
         fresh: set[tuple[str, Any]] = set()
         for inv in self._bounded:
             open_ = self.obligations.get(inv.id)
+            # (a bounded response has a trigger, a response and a bound: the spec loader requires them)
             for key in TRIGGERS[inv.trigger](facts):  # type: ignore[index]
                 if open_ is None:
                     open_ = self.obligations[inv.id] = {}
@@ -412,7 +421,7 @@ class Monitor:
             if closed is ALL:
                 open_.clear()
             elif isinstance(closed, _ClosingInTime):
-                left = inv.within_ticks - 1  # type: ignore[operator]
+                left = inv.within_ticks - 1  # type: ignore[operator]  # (as above)
                 for key in [k for k, waited in open_.items() if closed.closes(k, left - waited)]:
                     del open_[key]
             elif callable(getattr(closed, "closes", None)):
@@ -449,11 +458,17 @@ _FREEZERS = {f.name: _freezer(str(f.type)) for f in dataclasses.fields(Tracked)}
 _TRACKED_FIELDS = tuple(_FREEZERS)
 
 
+# The fields are Tracked's, read off the class, so that a field added there is in the snapshot
+# at once; a type checker cannot follow a NamedTuple made at run time (hence the ignore).
 class MonitorState(NamedTuple("_MonitorState", [(f, Any) for f in (*_TRACKED_FIELDS, "obligations")])):  # type: ignore[misc]
     """The monitor's snapshot: every field of :class:`Tracked`, frozen, then the open obligations."""
 
     __slots__ = ()
     __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
+
+    if TYPE_CHECKING:  # the one field read by name
+        @property
+        def obligations(self) -> tuple[tuple[tuple[Any, int], ...], ...]: ...
 
 
 _FROZEN = tuple((name, freeze) for name, (_, freeze) in _FREEZERS.items())

@@ -167,6 +167,8 @@ def random_walks(spec: Any, bounds: EnvBounds | None = None, walks: int = 200, d
             bad = sorted({v.invariant for _, nxt, info in successors if nxt is None for v in info})
             if bad:
                 return bad
-            _, state, text = rng.choice(successors)
+            _, nxt, text = rng.choice(successors)
+            assert nxt is not None  # a violating successor returned above
+            state = nxt
             canon = explorer.canonical(state, text)
     return []

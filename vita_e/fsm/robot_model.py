@@ -32,8 +32,6 @@ class AbstractRobot(NamedTuple):
     motion: tuple[Any, ...] | None = None  # what moves it: (epoch, index) of a chunk, or a retraction
     category: int | None = None  # of the stop in progress (or that brought it to rest)
 
-    __repr__ = tuple.__repr__  # the checker hashes the text of every state: the short form is cheaper
-
     def after_command(self, cmd: Any, stop_ticks: Any) -> AbstractRobot:
         if isinstance(cmd, ev.Halt):
             powered = self.powered and cmd.category == 2  # a stop never restores power
@@ -75,3 +73,8 @@ class AbstractRobot(NamedTuple):
         """At rest within ``ticks`` ticks of the latest command (and held there: no motion is
         commanded while ``stopped``, which the ``stop_holds`` invariant checks)."""
         return self.phase == "still" or (self.phase == "stopping" and self.rest_in <= ticks)
+
+
+# The checker hashes the text of every state: the short form of a tuple is cheaper. (A method
+# assigned after the class, as a NamedTuple body takes every assignment for a field.)
+AbstractRobot.__repr__ = tuple.__repr__  # type: ignore[method-assign]

@@ -15,7 +15,7 @@ import json
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, cast
 
 from vita_e.errors import InputError
 from vita_e.fsm import events as ev
@@ -29,7 +29,7 @@ class TraceStep:
     step: int
     event: ev.Event
     commands: tuple[ev.Command, ...]
-    view: dict[str, Any] | None = None
+    view: ev.View | None = None
 
 
 class TraceWriter:
@@ -42,7 +42,7 @@ class TraceWriter:
             stream.write(json.dumps({"spec_version": spec.spec_version, "spec": spec.name,
                                      "deadlines": deadlines_of(spec)}) + "\n")
 
-    def write(self, event: ev.Event, commands: Iterable[ev.Command], view: dict[str, Any] | None = None) -> None:
+    def write(self, event: ev.Event, commands: Iterable[ev.Command], view: ev.View | None = None) -> None:
         self._step += 1
         record: dict[str, Any] = {"step": self._step, "event": event.to_dict(),
                                   "commands": [c.to_dict() for c in commands]}
@@ -98,7 +98,8 @@ def read_trace(path: str | Path) -> Iterator[TraceStep]:
             view = record.get("view")
             if view is not None and not (isinstance(view, dict) and {"roles", "states", "modes", "robot"} <= set(view)):
                 raise InputError(f"{p}:{lineno}: view must have roles, states, modes and robot")
-            yield TraceStep(int(record.get("step", lineno)), event, commands, view)
+            # (the monitors read no other key: a recorded view may leave the rest out)
+            yield TraceStep(int(record.get("step", lineno)), event, commands, cast("ev.View | None", view))
 
 
 @dataclass
