@@ -108,3 +108,26 @@ control_language:ControlLanguageParser._text_piece:off_by_one:a9ccaf6e: >-
   `max(-1, cap - kept)` instead of `max(0, ...)` when a piece would pass the raw cap: what is
   kept never exceeds the cap (only truncated pieces are added), so `cap - kept` is never
   negative and both give the same slice (also checked chunk by chunk on 60,000 random outputs).
+monitors:_freezer:cmp_flip:d4b07f90: &sort_one >-
+  The freezers skip sorting a container of fewer than two items, only to save the sort: sorting
+  one item (or none), as `len(...) >= 1` or `> 0` then does, gives the same tuple of its items.
+  (The same for the four containers kinds: model-keyed dicts, id-keyed dicts, (model, id) sets,
+  id sets.)
+monitors:_freezer:off_by_one:c078c9dd: *sort_one
+monitors:_freezer:cmp_flip:60a9e122: *sort_one
+monitors:_freezer:off_by_one:f79e62b2: *sort_one
+monitors:_freezer:cmp_flip:ab262a8a: *sort_one
+monitors:_freezer:off_by_one:52211103: *sort_one
+monitors:_freezer:cmp_flip:3ed2f002: *sort_one
+monitors:_freezer:off_by_one:ac0c7ee9: *sort_one
+control_language:<module>:off_by_one:b8636954: >-
+  `_MAX_TOKEN_LEN` 14 -> 15: a buffer of '[' and 13 capitals, which can no longer become a token
+  (tokens have at most 12), waits for the next piece instead of being read as text at once.
+  Text yields no event until its section ends, and the next piece can only show the '[' to be
+  text (no token matches 14 or more characters), so the events and the parse are the same;
+  only when the text is read differs.
+control_language:ControlLanguageParser.finish:and_or:2114f717: >-
+  `and` -> `or` in the act_without_inst test of finish(): the instruction list is made exactly
+  when the instruction section begins (the only assignments to either, in _token), and no
+  section follows it, so "not in the instruction section" and "no instruction list" are the
+  same condition for every output.

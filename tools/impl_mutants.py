@@ -7,6 +7,7 @@ run the verification suite against each one.
                                       [--out runs/impl_mutants.jsonl] [--resume] [--deep]
                                       [--no-verify] [--pytest-args "..."] [--deselect NODE]
                                       [--check-equivalents] [--skip-baseline]
+    python tools/impl_mutants.py run  --patch FAULT.patch|DIR ...  (faults of your own)
 
 A mutant is one small fault (a flipped comparison, a dropped statement, a negated guard, an
 off-by-one constant, ...) in one of ``vita_e/fsm/{core,machines,spec,events,atoms,monitors,
@@ -32,6 +33,11 @@ First stage 1 is collected once on the unmutated code in a slot (seconds); then 
 runs once on it (the baseline; ``--skip-baseline`` leaves that out): it must pass, its
 per-file times put the quickest test files first for the mutants, and the per-mutant timeout
 is raised to three times its duration if that is longer.
+
+``--patch`` runs faults written by people instead: each a unified diff (``a/``, ``b/`` paths,
+as ``git diff`` writes them) of one of those modules, applied to the module as it is now. Its
+id is ``patch:<file name>``; it runs exactly as a generated mutant does, with the span from
+its first to its last changed character as the mutated code (for ``--by-coverage``).
 
 Kill rate = killed / (generated - equivalent - compile-skipped); a mutant that runs past the
 timeout counts as killed (reported separately as TIMEOUT). Exit 1 if any survivor is not listed
@@ -496,6 +502,59 @@ def read_module(short: str, root: Path = ROOT) -> bytes:
         raise ToolError(f"{path}: cannot read ({exc.strerror or type(exc).__name__})") from None
 
 
+def patch_mutant(path: Path, root: Path = ROOT) -> Mutant:
+    """A fault written as a unified diff of one core module, as a mutant of the module as it is
+    now: the span between the longest unchanged head and tail is replaced."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ToolError(f"--patch {path}: cannot read ({getattr(exc, 'strerror', None) or type(exc).__name__})") from None
+    targets = sorted(set(re.findall(r"^\+\+\+ b/(\S+)", text, re.MULTILINE)))
+    if len(targets) != 1:
+        raise ToolError(f"--patch {path}: a fault changes exactly one file; this patch changes {len(targets)}")
+    short = next((s for s, rel in MODULES.items() if rel == targets[0]), None)
+    if short is None:
+        raise ToolError(f"--patch {path}: changes {targets[0]}, not one of {', '.join(MODULES.values())}")
+    source = read_module(short, root)
+    with tempfile.TemporaryDirectory() as tmp:
+        copy_ = Path(tmp) / MODULES[short]
+        copy_.parent.mkdir(parents=True)
+        copy_.write_bytes(source)
+        r = subprocess.run(["git", "apply", "--whitespace=nowarn", str(path.resolve())], cwd=tmp,
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            reason = (r.stderr.strip().splitlines() or ["git apply failed"])[-1]
+            raise ToolError(f"--patch {path}: does not apply to {MODULES[short]} as it is now ({reason})")
+        patched = copy_.read_bytes()
+    if patched == source:
+        raise ToolError(f"--patch {path}: changes nothing")
+    old, new = source.decode("utf-8"), patched.decode("utf-8")
+    head = len(os.path.commonprefix([old, new]))
+    tail = len(os.path.commonprefix([old[head:][::-1], new[head:][::-1]]))
+    start, end = len(old[:head].encode()), len(old[:len(old) - tail].encode())
+    replacement = new[head:len(new) - tail]
+    removed = [ln[1:].strip() for ln in text.splitlines() if ln.startswith("-") and not ln.startswith("---")]
+    added = [ln[1:].strip() for ln in text.splitlines() if ln.startswith("+") and not ln.startswith("+++")]
+    change = f"{(removed or [''])[0]}  ->  {(added or [''])[0]}" + (" ..." if len(removed) + len(added) > 2 else "")
+    return Mutant(f"patch:{path.name}", short, "(patch)", "patch", old.count("\n", 0, head) + 1,
+                  _one_line(change, 120), start, end, replacement, old[head:len(old) - tail], _sha(source))
+
+
+def patch_mutants(paths: Sequence[str], root: Path = ROOT) -> list[Mutant]:
+    """The faults in these patch files and folders (a folder: its ``*.patch`` files, by name)."""
+    files: list[Path] = []
+    for name in paths:
+        p = Path(name)
+        if p.is_dir():
+            found = sorted(p.glob("*.patch"))
+            if not found:
+                raise ToolError(f"--patch {name}: no *.patch file in this folder")
+            files.extend(found)
+        else:
+            files.append(p)
+    return [patch_mutant(p, root) for p in files]
+
+
 def generate(modules: Iterable[str] | None = None, root: Path = ROOT) -> list[Mutant]:
     """Every mutant of the named modules (default: all), reading them now."""
     out: list[Mutant] = []
@@ -929,7 +988,8 @@ def _read_ids(path: str) -> set[str]:
 
 def select(args: argparse.Namespace) -> tuple[list[Mutant], int]:
     """The mutants the arguments name (in generation order), and how many were generated."""
-    mutants = generate(_modules(args.module))
+    patches = getattr(args, "patch", None)
+    mutants = patch_mutants(patches) if patches else generate(_modules(args.module))
     generated = len(mutants)
     if args.only:
         mutants = [m for m in mutants if args.only in m.id]
@@ -1190,6 +1250,9 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--ids-file", default=None, help="only the ids in this file (one a line, # comments)")
         p.add_argument("--sample", type=int, default=None, help="a random sample of N of the selected mutants")
         p.add_argument("--seed", type=int, default=0, help="seed of --sample (default 0)")
+        p.add_argument("--patch", action="append", default=None, metavar="FILE|DIR",
+                       help="instead of the generated mutants: faults written as unified diffs of a core "
+                            "module (repeatable; a folder: its *.patch files)")
 
     p = sub.add_parser("list", help="print every mutant: id, line, description")
     selection(p)
