@@ -400,3 +400,66 @@ def test_by_coverage_stage_one_runs_the_selected_files_or_none(tmp_path):
         assert runner._stages(None)[0][1][-1] == "tests/fsm"
     finally:
         runner.close()
+
+
+def _toy_root(tmp_path, text="a = 1\nb = 'é'\nc = 3\n"):
+    root = tmp_path / "root"
+    (root / "vita_e" / "fsm").mkdir(parents=True)
+    (root / "vita_e" / "fsm" / "core.py").write_text(text, encoding="utf-8")
+    return root
+
+
+def _patch(tmp_path, body, name="fault.patch"):
+    path = tmp_path / name
+    path.write_text(body, encoding="utf-8")
+    return path
+
+
+PATCH = """--- a/vita_e/fsm/core.py
++++ b/vita_e/fsm/core.py
+@@ -1,3 +1,3 @@
+ a = 1
+-b = 'é'
++b = 'ë'
+ c = 3
+"""
+
+
+def test_a_fault_written_as_a_patch_is_a_mutant_of_the_module_as_it_is(tmp_path):
+    root = _toy_root(tmp_path)
+    m = im.patch_mutant(_patch(tmp_path, PATCH), root)
+    source = (root / "vita_e" / "fsm" / "core.py").read_bytes()
+    assert (m.id, m.module, m.operator, m.line) == ("patch:fault.patch", "core", "patch", 2)
+    assert m.apply(source) == "a = 1\nb = 'ë'\nc = 3\n".encode()  # a non-ASCII change, by bytes
+    assert (m.original, m.replacement) == ("é", "ë")
+    folder = tmp_path / "faults"
+    folder.mkdir()
+    _patch(folder, PATCH, "02.patch")
+    _patch(folder, PATCH, "01.patch")
+    assert [p.id for p in im.patch_mutants([str(folder)], root)] == ["patch:01.patch", "patch:02.patch"]
+
+
+@pytest.mark.parametrize("body, message", [
+    (PATCH.replace("'é'\n+", "'x'\n+"), "does not apply to vita_e/fsm/core.py as it is now"),
+    (PATCH.replace("core.py", "checker.py"), "changes vita_e/fsm/checker.py, not one of"),
+    (PATCH + PATCH.replace("core.py", "spec.py"), "changes exactly one file; this patch changes 2"),
+    (PATCH.replace("+b = 'ë'", "+b = 'é'"), "changes nothing"),
+])
+def test_a_patch_that_cannot_be_a_fault_of_the_core_is_one_clear_error(tmp_path, body, message):
+    with pytest.raises(im.ToolError, match=message):
+        im.patch_mutant(_patch(tmp_path, body), _toy_root(tmp_path))
+
+
+def test_a_planted_patch_is_killed_like_a_generated_mutant(tmp_path, subsets_pass_unmutated):
+    """The decision deadline one tick late, written as a patch of the real core."""
+    import difflib
+
+    source = (ROOT / "vita_e" / "fsm" / "core.py").read_text(encoding="utf-8")
+    old = "if slot.age >= timing.decision_deadline_ticks:"
+    assert source.count(old) == 1
+    faulty = source.replace(old, old.replace(">=", ">"))
+    body = "".join(difflib.unified_diff(source.splitlines(True), faulty.splitlines(True),
+                                        "a/vita_e/fsm/core.py", "b/vita_e/fsm/core.py"))
+    m = im.patch_mutant(_patch(tmp_path, body))
+    r = _run_one(m, DEADLINE_TESTS)
+    assert r.status == "killed" and "hung_model" in (r.killed_by or ""), r
