@@ -340,3 +340,24 @@ def test_an_output_piece_is_a_piece_unless_it_says_it_ends_the_stream():
     run.tick()
     assert [c.text for c in run.all_commands() if isinstance(c, ev.Speak)] == ["I see a can, a toy and a basket."]
     assert not [c for c in run.all_commands() if isinstance(c, ev.Dropped)]
+
+
+def test_a_reply_whose_voice_was_cut_before_its_text_came_is_never_said():
+    """The Standby answers while the arm acts, but its text is still streaming when the task's
+    [END] cuts the voice for the report: the rest of its reply, when it comes, is said by no one
+    (one voice; a cut reply stays cut)."""
+    run = ScriptedRun()
+    _, loop = run.start_task("pick up the can")
+    run.feed_chunk(loop)
+    question = run.ask("what colour is it?")
+    assert question.model == "II"
+    run.send(ev.ModelOutput("II", question.turn, "[RES] it is"))  # decided; its text not yet complete
+    run.tick()
+    run.send(ev.TaskComplete("I", loop.epoch, "I picked up the can."))
+    run.tick()
+    report = run.last(ev.Speak)
+    assert report.model == "I"
+    mark = run.mark()
+    run.send(ev.ModelOutput("II", question.turn, " red.", final=True))
+    run.tick(2)
+    assert not [c for c in run.since(mark) if isinstance(c, ev.Speak)]

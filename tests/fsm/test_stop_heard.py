@@ -62,6 +62,24 @@ def test_an_older_act_still_being_decided_cannot_move_the_arm_after_the_stop():
     assert not run.moved_since(mark)
 
 
+def test_a_late_verdict_on_an_older_utterance_does_not_release_a_newer_stop():
+    """The detector may judge an utterance by its meaning a tick late (off the caller's thread),
+    after a newer utterance's stop was heard by its words: the stop stays at the newest, and that
+    utterance's [ACT] is still refused."""
+    run = ScriptedRun()
+    run.moving("pick up the can")
+    older = run.say("uh, stop that please")  # judged by meaning, later
+    newer = _stop(run, "cut it out")  # judged by its words at once
+    run.send(ev.StopHeard(older, "stop that"))  # the late verdict on the older one
+    run.tick()
+    turn = next(c for c in run.all_commands() if isinstance(c, ev.StartInference) and c.uid == newer)
+    mark = run.mark()
+    run.reply(turn, "[ACT] Okay. [INST] pick up the can")
+    run.tick(3)
+    assert run.decided()[newer] == "refused"
+    assert not run.moved_since(mark)
+
+
 def test_a_newer_act_after_the_stop_moves_again():
     run = ScriptedRun()
     run.moving()
