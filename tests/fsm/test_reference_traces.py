@@ -361,3 +361,21 @@ def test_a_reply_whose_voice_was_cut_before_its_text_came_is_never_said():
     run.send(ev.ModelOutput("II", question.turn, " red.", final=True))
     run.tick(2)
     assert not [c for c in run.since(mark) if isinstance(c, ev.Speak)]
+
+
+def test_two_models_hung_in_one_tick_are_faulted_active_first():
+    """The core handles the models Active first, whatever their names: when both miss their
+    decision deadline in the same tick, the Active one's fault comes first (the Standby then
+    takes over, and faults in its turn), so the roles end as they began."""
+    run = ScriptedRun()
+    run.say("what do you see?")
+    run.say("and where is the can?")
+    mark = run.mark()
+    run.tick()  # both routed in one tick: their turns are equally old
+    first, second = [c for c in run.since(mark) if isinstance(c, ev.StartInference)]
+    assert (first.model, second.model) == ("I", "II")
+    run.tick(run.spec.timing.decision_deadline_ticks - 1)
+    faults = [c.model for c in run.since(mark) if isinstance(c, ev.FaultRecorded)]
+    assert faults[:2] == ["I", "II"]
+    assert (run.role("I"), run.role("II")) == ("active", "standby")
+    assert run.decided()[first.uid] == run.decided()[second.uid] == "failed"
