@@ -249,14 +249,17 @@ def _() -> tuple[Trace, Trace]:
     return t, inserted(t, i, None, second)
 
 
-@case("end_of_own_task")
-def _() -> tuple[Trace, Trace]:
+@case("end_of_own_task", also=("end_stops_cleanly",))
+def _() -> tuple[Trace, list[Trace]]:
     run, loop = moving()
     run.send(ev.TaskComplete(loop.model, loop.epoch, "Done."))
     run.tick()
     t = run.trace
     i = step_of(t, ev.TaskComplete)
-    return t, with_event(t, i, ev.TaskComplete(loop.model, loop.epoch + 100, "Done."))  # another loop's [END]
+    # an [END] is reported for the tick that follows it: applied a tick later, it is stale
+    stale = copy.deepcopy(t[:i + 1]) + [[ev.Tick(), [], copy.deepcopy(t[i][2])]] + copy.deepcopy(t[i + 1:])
+    return t, [with_event(t, i, ev.TaskComplete(loop.model, loop.epoch + 100, "Done.")),  # another loop's [END]
+               stale]
 
 
 @case("voice_of_the_active")
