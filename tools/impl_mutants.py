@@ -531,13 +531,14 @@ def patch_mutant(path: Path, root: Path = ROOT) -> Mutant:
     old, new = source.decode("utf-8"), patched.decode("utf-8")
     head = len(os.path.commonprefix([old, new]))
     tail = len(os.path.commonprefix([old[head:][::-1], new[head:][::-1]]))
-    start, end = len(old[:head].encode()), len(old[:len(old) - tail].encode())
-    replacement = new[head:len(new) - tail]
+    original, replacement = old[head:len(old) - tail], new[head:len(new) - tail]
+    start = len(old[:head].encode())
+    end = start + len(original.encode())
     removed = [ln[1:].strip() for ln in text.splitlines() if ln.startswith("-") and not ln.startswith("---")]
     added = [ln[1:].strip() for ln in text.splitlines() if ln.startswith("+") and not ln.startswith("+++")]
     change = f"{(removed or [''])[0]}  ->  {(added or [''])[0]}" + (" ..." if len(removed) + len(added) > 2 else "")
     return Mutant(f"patch:{path.name}", short, "(patch)", "patch", old.count("\n", 0, head) + 1,
-                  _one_line(change, 120), start, end, replacement, old[head:len(old) - tail], _sha(source))
+                  _one_line(change, 120), start, end, replacement, original, _sha(source))
 
 
 def patch_mutants(paths: Sequence[str], root: Path = ROOT) -> list[Mutant]:
