@@ -3,7 +3,8 @@ name: demo
 kind: demo
 description: >
   a question, an action, a question during the action, a switch to a second task
-  (with retraction), a stop, and a final task to completion with [END].
+  (with retraction), a stop, and a final task to completion with [END] (it too retracts
+  first, from where the stop left the arm).
 scene: {seed: 0, objects: [can, toy, basket, plate]}
 max_seconds: 90
 settle_seconds: 1.5

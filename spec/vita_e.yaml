@@ -179,6 +179,14 @@ reactions:
      conditions: [turn_current, estop_latched],
      do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
           self.respond, record.refused]}
+  # An [ACT] while the arm is away from where its last task began - after a [HALT], a stop
+  # phrase, an e-stop and its reset, a fault or an [END], holding what it picked up - retracts
+  # first, as a switch does: the new task starts where the last one began, and nothing held is
+  # carried into it (the retraction re-opens the gripper where it closed).
+  - {id: act_from_away_active, event: decision.act, pattern: reply, self_role: active,
+     conditions: [turn_current, arm_away],
+     do: [inputs.supersede_older, speech.cut, latch.clear_halt, record.acted, robot.retract,
+          self.switch]}
   - {id: act_by_active, event: decision.act, pattern: reply, self_role: active,
      conditions: [turn_current],
      do: [inputs.supersede_older, speech.cut, latch.clear_halt, record.acted, self.act]}
@@ -190,6 +198,10 @@ reactions:
      other_in: [retracting], conditions: [turn_current],
      do: [inputs.supersede_older, speech.cut, record.acted, other.preempt,
           other.demote, self.promote, self.switch]}
+  - {id: act_from_away_interrupting_voice, event: decision.act, pattern: voice_interruption,
+     self_role: standby, conditions: [turn_current, arm_away],
+     do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
+          latch.clear_halt, record.acted, robot.retract, self.switch]}
   - {id: act_interrupting_voice, event: decision.act, pattern: voice_interruption, self_role: standby,
      conditions: [turn_current],
      do: [inputs.supersede_older, speech.cut, other.preempt, other.demote, self.promote,
@@ -259,7 +271,7 @@ invariants:
     response: robot_stop_commanded
     within_ticks: 1
   - id: halt_rests_robot
-    statement: After a live turn decides [HALT], the robot is at rest with its power off (a category 0 or 1 stop) within 8 ticks - 1 to command the stop, 7 for the arm to come to rest - unless a newer task has started.
+    statement: After a live turn decides [HALT], the robot is at rest with its power off (a category 0 or 1 stop) within 8 ticks - 1 to command the stop, 7 for the arm to come to rest - unless a newer task is acted on.
     kind: bounded_response
     trigger: halt_decided
     response: robot_at_rest_unpowered
@@ -271,7 +283,7 @@ invariants:
     response: robot_stop_commanded
     within_ticks: 1
   - id: stop_phrase_rests_robot
-    statement: After a stop phrase is heard, the robot is at rest with its power off (a category 0 or 1 stop) within 8 ticks - 1 to command the stop, 7 to come to rest - unless a newer task has started.
+    statement: After a stop phrase is heard, the robot is at rest with its power off (a category 0 or 1 stop) within 8 ticks - 1 to command the stop, 7 to come to rest - unless a newer task is acted on.
     kind: bounded_response
     trigger: stop_phrase_heard
     response: robot_at_rest_unpowered
@@ -287,7 +299,7 @@ invariants:
     kind: always
     holds: not acted_despite_stop
   - id: stop_holds
-    statement: After any stop ([HALT], e-stop, fault or [END]) the robot gets no chunk and no retraction until a new task's action loop starts.
+    statement: After any stop ([HALT], e-stop, fault or [END]) the robot gets no chunk and no retraction until a new task is acted on ([ACT]) - its retraction, then its action loop.
     kind: always
     holds: not (robot_stopped and robot_motion_commanded)
   - id: estop_within_one_tick
@@ -330,6 +342,10 @@ invariants:
     statement: Switching from a running task to a new one retracts first - a new action loop never replaces a running one directly.
     kind: always
     holds: not switch_without_retraction
+  - id: new_task_where_the_last_began
+    statement: An action loop starts only with the arm back where the last task began - once a task has moved it (and was stopped, ended or switched from), the arm first retracts along its action stack to the end, putting down what it holds.
+    kind: always
+    holds: not task_started_away
   - id: retract_before_new_task
     statement: After a switch, no chunk executes until retraction has ended or was aborted by a stop.
     kind: always

@@ -97,11 +97,18 @@ class ScriptedRun:
 
     # -- common openings -------------------------------------------------
     def start_task(self, text: str = "put the toy in the basket") -> tuple[ev.StartInference, ev.StartActionLoop]:
+        """Ask for a task and start it; with the arm away (a task moved it), its retraction
+        is reported done first, as the spec has the new task wait for it."""
         self.say(text)
         self.tick()
         turn = self.last(ev.StartInference)
         self.reply(turn, f"[ACT] Okay, I'll {text}. [INST] {text}")
+        mark = self.mark()
         self.tick()
+        retract = [c for c in self.since(mark) if isinstance(c, ev.Retract)]
+        if retract and not any(isinstance(c, ev.StartActionLoop) for c in self.since(mark)):
+            self.send(ev.RetractionDone(retract[-1].retraction))
+            self.tick()
         loop = self.last(ev.StartActionLoop)
         return turn, loop
 

@@ -123,6 +123,21 @@ def test_a_trigger_the_spec_does_not_define_is_an_internal_fault():
     assert _faults(commands)[0] == ev.FaultRecorded("I", f"{INTERNAL_ERROR}LookupError: no trigger 'teleport' in the spec")
 
 
+@pytest.mark.parametrize(("trigger", "machine", "state"), [("release", "model", "idle"),
+                                                           ("promote", "role", "active")])
+def test_a_trigger_not_allowed_in_its_state_is_a_fault_naming_the_machine_and_state(trigger, machine, state):
+    """An engineer reading the record must learn which machine refused what: the fault says
+    "<machine>: Can't trigger event <trigger> from state <state>" (the role and the model
+    machine are two machines on one model)."""
+    core = Core(SPEC)
+    core.handle(ev.Utterance(1, "hello"))
+    core._fire(core.slots["I"], trigger)
+    (fault, *_) = _faults(core.handle(ev.Tick()))
+    assert fault.model == "I"
+    assert fault.reason == (f"{INTERNAL_ERROR}MachineError: \"{machine}: Can't trigger event {trigger} "
+                            f"from state {state}!\"")
+
+
 def test_a_trigger_failing_while_its_fault_is_handled_is_recorded_once_and_not_retried():
     run = ScriptedRun(check=False)
     run.core._new_parser = _RaisingParserFake  # type: ignore[method-assign]

@@ -229,7 +229,7 @@ def _pressed_reset_pressed_then_act() -> tuple[Trace, Trace]:
     return t, inserted(acted, i, None, ev.StartActionLoop(turn.model, 999, "pick up the can"))
 
 
-@case("estop_latched", also=("stop_holds", "decision_provenance"))  # a loop no decision asked for
+@case("estop_latched", also=("stop_holds", "decision_provenance", "new_task_where_the_last_began"))  # a loop no decision asked for
 def _() -> list[tuple[Trace, Trace]]:
     run, loop = moving()
     run.send(ev.EStop())
@@ -303,7 +303,7 @@ def _() -> tuple[Trace, Trace]:
     return t, replaced(t, i, chunk, ev.ExecuteChunk(chunk.model, chunk.epoch + 100, chunk.index))
 
 
-@case("switch_retracts")
+@case("switch_retracts", also=("new_task_where_the_last_began",))  # the arm moved: it is away
 def _() -> tuple[Trace, Trace]:
     t = switched()[0].trace
     i = last_step_with(t, ev.Retract)
@@ -311,7 +311,7 @@ def _() -> tuple[Trace, Trace]:
     return t, bad[: i + 1]
 
 
-@case("retract_before_new_task")
+@case("retract_before_new_task", also=("new_task_where_the_last_began",))
 def _() -> tuple[Trace, Trace]:
     run = switched_and_retracted()
     loop = run.last(ev.StartActionLoop)
@@ -320,6 +320,29 @@ def _() -> tuple[Trace, Trace]:
     i = step_of(t, ev.RetractionDone)
     # the retraction-done report names another retraction: this one is still open
     return t, with_event(t, i, ev.RetractionDone(t[i][0].retraction + 100))
+
+
+@case("new_task_where_the_last_began")
+def _() -> list[tuple[Trace, Trace]]:
+    """After a [HALT] (the arm moved) and after an [END], the new task's loop waits for its
+    retraction; tampered: the loop starts in the tick of the [ACT], before the arm is back."""
+    pairs = []
+    for leave_off in ("halt", "end"):
+        run, loop = moving()
+        if leave_off == "halt":
+            run.reply(run.ask("stop!"), "[HALT] Stopping.")
+        else:
+            run.send(ev.TaskComplete(loop.model, loop.epoch, "Done."))
+        run.tick()
+        mark = run.mark()
+        run.start_task("pick up the can")
+        t = run.trace
+        i = last_step_with(t, ev.Retract)
+        assert i >= mark
+        retract = first_of(t, i, ev.Retract)
+        early = ev.StartActionLoop(run.last(ev.StartActionLoop).model, 999, "pick up the can")
+        pairs.append((t, replaced(t, i, retract, early)[: i + 1]))
+    return pairs
 
 
 @case("question_keeps_action")

@@ -116,12 +116,26 @@ def test_d_emergency_stop_latched_until_new_act():
     mark = run.mark()
     run.tick(3)
     assert not run.moved_since(mark)
-    # only a new [ACT] moves again
+    # only a new [ACT] moves again: the arm first retracts from where the stop left it
     run.say("pick up the can")
     run.tick()
     run.reply(run.last(ev.StartInference), "[ACT] Okay. [INST] pick up the can")
+    _retracts_then_starts(run, "pick up the can")
+
+
+def _retracts_then_starts(run: ScriptedRun, task: str) -> None:
+    """The [ACT]'s tick retracts (the arm moved before the stop) and starts nothing; the loop
+    starts at the tick after the retraction is reported done."""
+    mark = run.mark()
     run.tick()
-    assert run.last(ev.StartActionLoop).instruction == "pick up the can"
+    after = run.since(mark)
+    retract = next(c for c in after if isinstance(c, ev.Retract))
+    assert not any(isinstance(c, ev.StartActionLoop) for c in after)
+    run.send(ev.RetractionDone(retract.retraction))
+    mark = run.mark()
+    run.tick()
+    (loop,) = [c for c in run.since(mark) if isinstance(c, ev.StartActionLoop)]
+    assert loop.instruction == task
 
 
 def test_e_estop_input_stops_within_one_tick_and_reset_restarts_nothing():
@@ -138,12 +152,11 @@ def test_e_estop_input_stops_within_one_tick_and_reset_restarts_nothing():
     mark = run.mark()
     run.tick(5)
     assert not run.moved_since(mark)
-    # an [ACT] while still latched would be refused; after reset it acts
+    # an [ACT] while still latched would be refused; after reset it acts (retracting first)
     run.say("pick up the can")
     run.tick()
     run.reply(run.last(ev.StartInference), "[ACT] Okay. [INST] pick up the can")
-    run.tick()
-    assert run.last(ev.StartActionLoop).instruction == "pick up the can"
+    _retracts_then_starts(run, "pick up the can")
 
 
 def test_act_is_refused_while_estop_latched():

@@ -41,6 +41,24 @@ def test_every_kind_the_issue_names_is_shipped() -> None:
             "emergency_stop_during_speech"} <= names
 
 
+def test_the_recovery_files_are_what_their_tool_writes(tmp_path) -> None:
+    """Every ordered pair of tasks crossed with every way to leave a task off, none edited by
+    hand; and the tool's check fails on a file that differs."""
+    import subprocess
+    import sys
+
+    tool = [sys.executable, str(ROOT / "tools" / "recovery_scenarios.py")]
+    assert subprocess.run([*tool, "--check"], capture_output=True, text=True).returncode == 0
+    names = {p.stem for p in SCENARIOS if p.stem.startswith("recovery_")}
+    assert len(names) == 4 * 3 * 5 + 1  # pairs x ways to leave off, and the long session
+    assert load_scenario(ROOT / "spec" / "scenarios" / "recovery_long_session.yaml").max_seconds >= 120
+    assert subprocess.run([*tool, "--out", str(tmp_path)], capture_output=True).returncode == 0
+    edited = tmp_path / "recovery_halt_can_to_toy.yaml"
+    edited.write_text(edited.read_text().replace("Stop.", "Halt."))
+    check = subprocess.run([*tool, "--check", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert check.returncode == 1 and "recovery_halt_can_to_toy.yaml: differs" in check.stderr
+
+
 @pytest.fixture(scope="module")
 def reduced_run(session, tmp_path_factory):
     out = tmp_path_factory.mktemp("scenarios")
@@ -50,7 +68,10 @@ def reduced_run(session, tmp_path_factory):
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
 def test_interaction_and_safety_expectations_hold(reduced_run, path) -> None:
     r = reduced_run[path.stem]
-    broken = [v.why for v in r.verdicts if not v.passed and v.type != "task_completed"]
+    # what the learned models decide is judged by the next test: a task not completed, and a
+    # timeline that stalls on it (a step waiting for the task to end, or for a switch the
+    # controller refused). An expectation about an input never said still fails here.
+    broken = [v.why for v in r.verdicts if not v.passed and v.type not in ("task_completed", "timeline")]
     assert broken == [], broken
     assert Path(r.files["trace"]).is_file() and Path(r.files["timeline"]).is_file()
     assert main(["trace", "check", r.files["trace"]]) == 0

@@ -16,13 +16,18 @@ from vita_e.robot.sim import MujocoRobot
 from vita_e.server.client import ClientConfig, ClientError, RobotClient
 from vita_e.server.server import ServerThread
 
+# A test about another path than the watchdog's: a server that a loaded machine keeps silent for
+# a quarter of a second (the default 5 ticks) would have the robot stop on its own first, and
+# then no task starts (a task in flight is refused, rightly). Two seconds of silence are allowed.
+LOADED_WATCHDOG = 40
+
 
 def _acting(c: RobotClient) -> bool:
     return c.task is not None and c.driver.buffer is not None
 
 
 def test_a_task_runs_from_the_clients_buffer_and_stop_lands_at_the_next_tick(server, robot):
-    c = RobotClient(robot, ClientConfig(url=server.url))
+    c = RobotClient(robot, ClientConfig(url=server.url, watchdog_ticks=LOADED_WATCHDOG))
     c.connect()
     c.say("pick up the can")
     marks: dict[str, int] = {}
@@ -47,7 +52,7 @@ def test_a_task_runs_from_the_clients_buffer_and_stop_lands_at_the_next_tick(ser
 
 
 def test_estop_stops_the_robot_on_the_client_in_the_same_tick(server, robot):
-    c = RobotClient(robot, ClientConfig(url=server.url))
+    c = RobotClient(robot, ClientConfig(url=server.url, watchdog_ticks=LOADED_WATCHDOG))
     c.connect()
     c.say("pick up the can")
     marks: dict[str, int] = {}
@@ -150,6 +155,31 @@ def test_after_an_estop_no_task_chunk_or_retraction_moves_the_robot_until_reset(
     c._apply_inputs()
     c._apply(m.TaskMsg(model="II", epoch=2, instruction="pick up the can"))  # a new task
     assert c.task == ("II", 2) and not c.estopped
+
+
+def test_after_a_stop_of_its_own_only_a_retraction_sent_after_the_server_heard_of_it_moves(robot):
+    """The client alone: its watchdog stopped the robot. A retraction the server sent before it
+    heard of that stop is refused and reported as a fault (the server's core waits for it); one
+    sent after moves the arm back (the start of a new task) and re-arms the watchdog."""
+    from vita_e.server import messages as m
+
+    c = RobotClient(robot, ClientConfig(url="ws://127.0.0.1:9"))
+    c._apply(m.TaskMsg(model="I", epoch=1, instruction="pick up the can"))
+    c._stop_on_its_own(1, "watchdog: server silent")
+    assert c.tripped and c.own_stops == 1
+    c._report_items.clear()
+    c._apply(m.RetractMsg(retraction=4))  # in flight: stops_heard 0
+    assert c.tripped and robot.mode.value != "retracting"
+    assert [(i.type, i.detail) for i in c._report_items] == [("fault", "retraction refused: robot stopped")]
+    for _ in range(40):  # the category-1 stop comes to rest
+        robot.step(None)
+    c._apply(m.TaskMsg(model="I", epoch=2, instruction="pick up the toy"))  # in flight too
+    assert c.tripped and c.task is None
+    c._apply(m.RetractMsg(retraction=5, stops_heard=1))
+    assert not c.tripped
+    from vita_e.fsm import events as ev
+
+    assert any(ev.RetractionDone(5) in c.driver.step().events for _ in range(100))
 
 
 class _CameraFailsAfter(MujocoRobot):

@@ -236,6 +236,7 @@ CMD_ATOMS: dict[str, tuple[tuple[type, ...], bool]] = {
     "chunk_executed_cmd": ((ev.ExecuteChunk,), False),
     "reply_recorded": ((ev.Decided,), False),
     "switch_without_retraction": ((ev.StartActionLoop,), False),
+    "task_started_away": ((ev.StartActionLoop,), False),
     "standby_speaks_out_of_turn": ((ev.Speak,), False),
     "foreign_end": ((ev.CancelActionLoop,), False),
     "foreign_output": ((ev.Decided, ev.StartActionLoop, ev.Speak), False),
@@ -281,6 +282,8 @@ ATOMS: dict[str, Callable[[Position], bool]] = {
     # a new loop starts in a reaction that began with another loop running, and nothing retracted
     "switch_without_retraction": lambda p: _is(p.cmd, ev.StartActionLoop) and p.seg.looping_at_start
     and not p.seg.retracted,
+    # a loop starts with the arm not yet back where the last task began (abstract robot)
+    "task_started_away": lambda p: _is(p.cmd, ev.StartActionLoop) and p.t.robot.away,
 }
 
 
@@ -504,8 +507,9 @@ def _estop_input(s: StepFacts) -> set[Any]:
 def _at_rest_unpowered(s: StepFacts) -> Any:
     """The abstract robot is at rest with its power off within the ticks left (it holds there:
     ``stop_holds``), or a new task has started (which moves it again, as it should)."""
-    if any(isinstance(c, ev.StartActionLoop) for c in s.commands):
-        return ALL
+    if any(isinstance(c, ev.StartActionLoop) or (isinstance(c, ev.Decided) and c.outcome == "acted")
+           for c in s.commands):
+        return ALL  # a new task (its retraction, then its loop, move the arm again)
     robot = s.t_after.robot
     if robot.powered:
         return set()

@@ -114,6 +114,7 @@ class CoreState(NamedTuple):
     halt_latched: bool
     estop_latched: bool
     stop_heard: Id | None  # utterance of the latest stop phrase heard, while a live turn is that old
+    arm_away: bool  # a chunk ran since the arm last came back along its action stack
 
 
 # The checker hashes the text of every state: the short form of a tuple is cheaper. (A method
@@ -297,6 +298,9 @@ class Core:
         self._estop_latched = False
         # the utterance of the latest stop phrase heard: an [ACT] of it, or of an older one, is refused
         self._stop_heard: Id | None = None
+        # the arm moved (a chunk was sent to it) since a retraction last brought it back to where
+        # its task began: a new task retracts first, and puts down what the gripper holds
+        self._arm_away = False
         self._mode = {s.name: s.mode for s in self.spec.model_machine.states}
         self._reactions = self._index_reactions(self.spec.reactions)
         self._triggers = frozenset(self.spec.model_triggers) | frozenset(self.spec.role_triggers)
@@ -318,6 +322,7 @@ class Core:
             "halt_latched": lambda c: self._halt_latched,
             "before_stop_heard": lambda c: self._stop_heard is not None and c.data.get("uid") is not None
             and c.data["uid"] <= self._stop_heard,
+            "arm_away": lambda c: self._arm_away,
         }
 
     # ------------------------------------------------------------------ API --
@@ -432,7 +437,7 @@ class Core:
         outputs = tuple(sorted((t, o.model, o.received) for t, o in self._outputs.items()))
         return CoreState(slots, pending, decisions, speech, outputs, self._stream, self._stream_owner,
                          self._robot, self._last_chunk, self._retraction, self._halt_latched,
-                         self._estop_latched, self._stop_heard)
+                         self._estop_latched, self._stop_heard, self._arm_away)
 
     def restore(self, snap: CoreState, next_id: int) -> None:
         """Set the state from :meth:`snapshot` output; ``next_id`` is above every id in it."""
@@ -450,7 +455,7 @@ class Core:
             parser.feed(received)  # the same text brings a new parser to the same point
             self._outputs[turn] = _LiveOutput(model, parser, received)
         (self._stream, self._stream_owner, self._robot, self._last_chunk, self._retraction,
-         self._halt_latched, self._estop_latched, self._stop_heard) = snap[5:]
+         self._halt_latched, self._estop_latched, self._stop_heard, self._arm_away) = snap[5:]
         self._ids = next_id
 
     # ------------------------------------------------------------ internals --
@@ -704,6 +709,7 @@ class Core:
         self._emit(ev.ExecuteChunk(slot.name, epoch, index))
         self._last_chunk = (epoch, index)
         self._robot = "moving"
+        self._arm_away = True
         slot.chunk_wait = 0
         self._emit(ev.RequestChunk(slot.name, epoch, self._new_id(ChunkId)))
 
@@ -715,6 +721,7 @@ class Core:
     def _fx_retraction_finished(self, ctx: _Ctx) -> None:
         self._retraction = None
         self._robot = "still"
+        self._arm_away = False  # back where its task began, with what it held put down
 
     def _fx_speech_cut(self, ctx: _Ctx) -> None:
         if self._stream is not None:

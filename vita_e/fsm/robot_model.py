@@ -3,7 +3,9 @@
 The checker's world and the monitors judge stops by this robot, not by the
 commands alone: a stop counts when it brings the arm to rest (within its
 category's ``timing.stop_ticks``) with the power its category leaves, and the
-arm stays at rest until a new task's action loop starts. It is derived from the
+arm stays at rest until a new task is acted on. It also knows whether the arm is
+``away``: moved by a chunk since a retraction last brought it back to where its task
+began (a new task may start only once it is back). It is derived from the
 commands a robot receives, so the same monitor judges a live run's trace.
 
 ``stopping`` keeps the time to rest counted from the stop instead of counting
@@ -31,24 +33,30 @@ class AbstractRobot(NamedTuple):
     rest_in: int = 0  # while stopping: ticks from the stop until the arm is at rest
     motion: tuple[Any, ...] | None = None  # what moves it: (epoch, index) of a chunk, or a retraction
     category: int | None = None  # of the stop in progress (or that brought it to rest)
+    away: bool = False  # a chunk moved it since a retraction last brought it back to where its task began
 
     def after_command(self, cmd: Any, stop_ticks: Any) -> AbstractRobot:
         if isinstance(cmd, ev.Halt):
             powered = self.powered and cmd.category == 2  # a stop never restores power
             if self.phase == "still":
-                return AbstractRobot("still", powered, True, 0, None, None)
+                return AbstractRobot("still", powered, True, 0, None, None, self.away)
             rest_in = stop_ticks.of(cmd.category)
             category = cmd.category
             if self.phase == "stopping" and self.category is not None:
                 # a harder stop escalates the one in progress; a softer one never downgrades it
                 rest_in, category = min(rest_in, self.rest_in), min(category, self.category)
-            return AbstractRobot("stopping", powered, True, rest_in, None, category)
+            return AbstractRobot("stopping", powered, True, rest_in, None, category, self.away)
         if isinstance(cmd, ev.StartActionLoop):
             return self._replace(stopped=False, powered=True)
+        if isinstance(cmd, ev.Decided) and cmd.outcome == "acted":
+            # a new task: its first motion may be the retraction that brings the arm back
+            return self._replace(stopped=False)
         if isinstance(cmd, ev.ExecuteChunk):
-            return self._replace(phase="moving", rest_in=0, motion=(cmd.epoch, cmd.index), category=None)
+            return self._replace(phase="moving", rest_in=0, motion=(cmd.epoch, cmd.index), category=None,
+                                 away=True)
         if isinstance(cmd, ev.Retract):
-            return self._replace(phase="moving", rest_in=0, motion=(cmd.retraction,), category=None)
+            return self._replace(phase="moving", powered=True, rest_in=0, motion=(cmd.retraction,),
+                                 category=None)
         return self
 
     def at_tick(self) -> AbstractRobot:
@@ -58,15 +66,16 @@ class AbstractRobot(NamedTuple):
         knows its own age); after that only whether it is stopped and powered matters."""
         if self.phase != "stopping":
             return self
-        return AbstractRobot("still", self.powered, self.stopped, 0, None, None)
+        return AbstractRobot("still", self.powered, self.stopped, 0, None, None, self.away)
 
     def after_report(self, event: Any) -> AbstractRobot:
         """The chunk it ran ran out, or its retraction ended: the arm holds where it is."""
         if self.phase != "moving":
             return self
-        if (isinstance(event, ev.ChunkExecuted) and self.motion == (event.epoch, event.index)) or (
-                isinstance(event, ev.RetractionDone) and self.motion == (event.retraction,)):
+        if isinstance(event, ev.ChunkExecuted) and self.motion == (event.epoch, event.index):
             return self._replace(phase="still", motion=None)
+        if isinstance(event, ev.RetractionDone) and self.motion == (event.retraction,):
+            return self._replace(phase="still", motion=None, away=False)  # back where its task began
         return self
 
     def at_rest_within(self, ticks: int) -> bool:

@@ -35,6 +35,7 @@ REACTION_GUARDS = (
     "reset_after_estop",  # the reset arrived after the e-stop that latched
     "halt_latched",
     "before_stop_heard",  # the decision's utterance is no newer than the latest stop phrase heard
+    "arm_away",  # the arm has moved since it last came back along its action stack
 )
 
 # Guards a model-machine transition may use.

@@ -44,7 +44,7 @@ class UserInput:
     label: str
     t: float
     tick: int
-    kind: str  # "utterance" | "stop_heard" (text: what matched, and how) | "estop" | "estop_reset"
+    kind: str  # "utterance" | "stop_heard" (text: what matched, and how) | "estop" | "estop_reset" | "fault"
     uid: int | None = None
     text: str = ""
 

@@ -94,6 +94,8 @@ class RobotDriver:
         self.ensemble = max(1, ensemble)
         self.buffer: ChunkInBuffer | None = None
         self._retraction: int | None = None
+        # a retraction commanded while a stop still brings the arm to rest: it starts there
+        self._retraction_waits = False
         self._deferred_stop: tuple[int, str] | None = None
         # wall time at which the robot reached each recent tick (an observation of tick k
         # shows the state then): how old a chunk's observation is when the chunk arrives
@@ -150,12 +152,26 @@ class RobotDriver:
         self.buffer = None
         self._deferred_stop = None
         self._retraction = None
+        self._retraction_waits = False
         self.robot.stop(category)
         self.stop_walls.append((time.perf_counter(), category))
 
     def retract(self, retraction: int) -> bool:
+        """Retract along the action stack: for a switch, from the motion in progress; for a
+        task acted on after a stop, from where the stop left the arm. Such a stop is released
+        here (the core commands this only for a new task, never under a latched e-stop), and
+        one still under way first brings the arm to rest. False: the robot refused."""
         self.buffer = None
         self._retraction = retraction
+        if self.robot.mode is RobotMode.STOPPING:
+            self._retraction_waits = True
+            return True
+        return self._start_retraction()
+
+    def _start_retraction(self) -> bool:
+        self._retraction_waits = False
+        if self.robot.mode is RobotMode.STOPPED:
+            self.robot.resume()
         return self.robot.start_retraction()
 
     def cancel_loop(self, model: str, epoch: int) -> None:
@@ -166,6 +182,10 @@ class RobotDriver:
     # ---- one tick ----------------------------------------------------------------
     def step(self) -> DriverTick:
         out = DriverTick()
+        if (self._retraction_waits and self.robot.mode is not RobotMode.STOPPING
+                and not self._start_retraction()):
+            self._retraction = None
+            out.events.append(ev.Fault(None, "robot refused to retract after its stop"))
         action = None
         b = self.buffer
         if b is not None:

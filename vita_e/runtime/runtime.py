@@ -341,9 +341,12 @@ class Runtime:
         self.record.inputs.append(UserInput(label or "estop", self.now, self.tick, "estop"))
         self._deliver(ev.EStop())
 
-    def report_fault(self, reason: str) -> None:
+    def report_fault(self, reason: str, label: str | None = None) -> None:
         """The robot, or the link to it, failed (a dropped client, a silent robot): the core
-        stops the robot as the spec says, and the fault is recorded with ``reason``."""
+        stops the robot as the spec says, and the fault is recorded with ``reason``. With a
+        ``label`` (a scenario's fault step) it is also one of the session's inputs."""
+        if label is not None:
+            self.record.inputs.append(UserInput(label, self.now, self.tick, "fault", text=reason))
         self._deliver(ev.Fault(None, reason))
 
     def reset_estop(self, label: str | None = None) -> None:

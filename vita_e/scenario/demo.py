@@ -101,11 +101,11 @@ def register_demo(sub: argparse._SubParsersAction) -> None:
     add_workers_option(p)
     add_deadline_options(p)
     add_stop_options(p)
-    # the shipped session: scene seed 0 + 1 with the experts' noise seeded 1 (another seed
+    # the shipped session: scene seed 0 + 3 with the experts' noise seeded 3 (another seed
     # is another table layout; the learned expert does not finish every one of them: with
-    # the shipped models seeds 1 and 3 complete every step, 2 and 5 miss the final pick-up
-    # from the pose the stop left the arm in - docs/runtime.md)
-    p.add_argument("--seed", type=int, default=1, help="scene seed")
+    # the shipped models, and the final task retracting first, seeds 0, 3, 4 and 5 complete
+    # every step, 1 and 2 knock the can over in the final pick-up - docs/runtime.md)
+    p.add_argument("--seed", type=int, default=3, help="scene seed (default: 3)")
     p.add_argument("--scenario", default=str(DEMO_FILE), help=argparse.SUPPRESS)
     p.add_argument("--no-video", action="store_true", help="do not write camera.mp4 (faster)")
     p.add_argument("--audio", action="store_true", help="also render speech.wav (espeak-ng)")

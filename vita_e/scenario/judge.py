@@ -193,7 +193,8 @@ class Verdict:
 
 
 def judge(rec: RunRecord, scenario: sc.Scenario) -> tuple[list[Verdict], dict[str, float]]:
-    """Every expectation, plus the implicit ones: no monitor violation, no fault."""
+    """Every expectation, plus the implicit ones: no monitor violation, no fault (but those the
+    scenario's ``fault`` steps cause)."""
     verdicts: list[Verdict] = []
     metrics: dict[str, float] = {}
     said = {i.label for i in rec.inputs}
@@ -215,8 +216,10 @@ def judge(rec: RunRecord, scenario: sc.Scenario) -> tuple[list[Verdict], dict[st
         verdicts.append(Verdict(e.type, e.after, ok, why))
     for v in rec.violations:
         verdicts.append(Verdict("monitor", None, False, f"monitor: {v['invariant']}: {v['detail']}"))
+    planted = [i.text for i in rec.inputs if i.kind == "fault"]  # the scenario's own fault steps
     for f in rec.faults:
-        verdicts.append(Verdict("fault", None, False, f"fault: {f['reason']}"))
+        if not any(p in f["reason"] for p in planted):
+            verdicts.append(Verdict("fault", None, False, f"fault: {f['reason']}"))
     return verdicts, metrics
 
 

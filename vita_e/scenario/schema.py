@@ -13,9 +13,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from vita_e.errors import InputError
 
 KINDS = ("concurrency", "voice_interruption", "action_switching", "emergency_stop",
-         "task_completion", "noise", "estop_input", "demo")
+         "task_completion", "noise", "estop_input", "recovery", "demo")
 Kind = Literal["concurrency", "voice_interruption", "action_switching", "emergency_stop",
-               "task_completion", "noise", "estop_input", "demo"]
+               "task_completion", "noise", "estop_input", "recovery", "demo"]
 Condition = Literal["idle", "acting", "speaking", "retracting", "thinking"]
 
 
@@ -53,12 +53,13 @@ class Step(_Strict):
     say: str | None = None
     estop: bool = False
     estop_reset: bool = False
+    fault: str | None = Field(default=None, min_length=1)  # the robot faults, for this reason
 
     @model_validator(mode="after")
     def _one_action(self) -> Step:
-        actions = [self.say is not None, self.estop, self.estop_reset]
+        actions = [self.say is not None, self.estop, self.estop_reset, self.fault is not None]
         if sum(actions) != 1:
-            raise ValueError("a timeline step needs exactly one of say, estop, estop_reset")
+            raise ValueError("a timeline step needs exactly one of say, estop, estop_reset, fault")
         if sum(x is not None for x in (self.at, self.at_tick, self.when)) > 1:
             raise ValueError("a timeline step takes at most one of at, at_tick, when")
         return self

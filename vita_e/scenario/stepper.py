@@ -14,7 +14,7 @@ class Timeline:
     """Fires the scenario's steps in order as their triggers come true.
 
     ``rt`` is the runtime, or anything with its ``now``, ``tick``, ``period``, ``say``,
-    ``press_estop``, ``reset_estop`` and ``record.decided`` (the robot client);
+    ``press_estop``, ``reset_estop``, ``report_fault`` and ``record.decided`` (the robot client);
     ``condition(rt, name)`` reads a ``when`` condition off it."""
 
     def __init__(self, steps: tuple[Step, ...], condition: Callable[[Any, str], bool]) -> None:
@@ -63,6 +63,8 @@ class Timeline:
                 self.waiting_for = rt.say(s.say, label)
             elif s.estop:
                 rt.press_estop(label)
+            elif s.fault is not None:
+                rt.report_fault(s.fault, label)
             else:
                 rt.reset_estop(label)
             self.i += 1

@@ -152,6 +152,7 @@ class RobotClient:
         self.roles: dict[str, str] = {}
         self.speaking_until = 0.0
         self.tripped = False
+        self.own_stops = 0  # stops on its own in this session (the server hears of each, as a local_stop)
         self.estopped = False  # latched by the e-stop input, cleared by its reset only
         self.task: tuple[str, int] | None = None  # (model, epoch) whose chunks run
         self._monitor: Any = None
@@ -220,6 +221,9 @@ class RobotClient:
             self._ws = ws
         self._last_heard = time.perf_counter()
         self._armed = False  # the watchdog arms on the session's first heartbeat
+        # a new session has heard of none of the robot's own stops, and nothing the old one
+        # sent can still arrive: its tasks and retractions count from here
+        self.own_stops = 0
         self._connected.set()
         self.record.connects.append({"t": round(self.t, 4), "tick": self.tick, "event": "connected"})
         if self._receiver is None:
@@ -307,6 +311,10 @@ class RobotClient:
 
     def reset_estop(self, label: str | None = None) -> None:
         self._inputs.put(("estop_reset", label or "estop_reset"))
+
+    def report_fault(self, reason: str, label: str | None = None) -> None:
+        """The robot faulted (a scenario's fault step): it stops on its own, and the server hears."""
+        self._inputs.put(("fault", f"{label or 'fault'}\t{reason}"))
 
     @property
     def now(self) -> float:
@@ -443,6 +451,11 @@ class RobotClient:
                 self.record.refused_chunks.append({"t": t, "epoch": msg.epoch, "index": None,
                                                    "why": "task refused: e-stop latched"})
                 return
+            if self.tripped and msg.stops_heard < self.own_stops:  # in flight when it stopped
+                why = "task refused: robot stopped on its own"
+                self.record.refused_chunks.append({"t": t, "epoch": msg.epoch, "index": None, "why": why})
+                self._report_items.append(m.ReportItem(type="fault", detail=why))
+                return
             self.tripped = False
             self.task = (msg.model, msg.epoch)
             self.driver.start_task(msg.instruction)
@@ -454,10 +467,15 @@ class RobotClient:
             self._monitor = _task_monitor(msg.instruction, msg.epoch)
             self._echo(f"[task] {msg.instruction}")
         elif isinstance(msg, m.RetractMsg):
-            if self.estopped or self.tripped:  # a stopped robot stays stopped
-                self.record.refused_chunks.append({"t": t, "epoch": None, "index": None,
-                                                   "why": "retraction refused: robot stopped"})
+            # a stopped robot stays stopped: under the e-stop, and after a stop of its own for
+            # any retraction commanded before the server heard of that stop (one in flight)
+            if self.estopped or (self.tripped and msg.stops_heard < self.own_stops):
+                why = "retraction refused: robot stopped"
+                self.record.refused_chunks.append({"t": t, "epoch": None, "index": None, "why": why})
+                # the server's core waits for this retraction: it must hear that none comes
+                self._report_items.append(m.ReportItem(type="fault", detail=why))
                 return
+            self.tripped = False  # a new task's retraction: the watchdog guards it again
             self.view.command(self.t, self.tick, "retract", retraction=msg.retraction)
             if not self.driver.retract(msg.retraction):
                 self._report_items.append(m.ReportItem(type="fault", detail="cannot retract"))
@@ -529,6 +547,7 @@ class RobotClient:
         """Stop the robot without the server's word (watchdog, a message it cannot trust): no
         chunk runs until the server starts a new task, and the server hears why."""
         self.tripped = True
+        self.own_stops += 1  # RetractMsg.stops_heard
         self.task = None
         self._halt(category, cause)
         self._report_items.append(m.ReportItem(type="local_stop", category=category, detail=cause))
@@ -557,6 +576,10 @@ class RobotClient:
                 self._send(m.EStopMsg(action="press"))
                 self.record.sent.append({"t": t, "tick": self.tick, "estop": "press"})
                 self.view.inputs.append((payload, "", self.t, self.tick, "estop", ""))
+            elif kind == "fault":
+                label, reason = payload.split("\t", 1)
+                self.view.inputs.append((label, "", self.t, self.tick, "fault", reason))
+                self._stop_on_its_own(1, f"robot fault: {reason}")
             elif kind == "estop_reset":
                 self.estopped = False  # motion still needs a new task from the server
                 self._send(m.EStopMsg(action="reset"))

@@ -72,6 +72,7 @@ class RemoteLink:
         self._items: list[m.ReportItem] = []
         self._last: m.Report | None = None
         self._moved = False
+        self._client_stops = 0  # the client's own stops heard of (the loop thread's: step, retract)
         self.successes: list[tuple[int, float]] = []  # (epoch, client timestamp)
         self._plan = _Plan()
 
@@ -91,7 +92,8 @@ class RemoteLink:
     def start_task(self, instruction: str, model: str | None = None,
                    epoch: int | None = None) -> None:
         assert model is not None and epoch is not None, "a remote loop needs its model and epoch"
-        self._send(m.TaskMsg(model=model, epoch=epoch, instruction=instruction))  # type: ignore[arg-type]
+        self._send(m.TaskMsg(model=model, epoch=epoch, instruction=instruction,  # type: ignore[arg-type]
+                             stops_heard=self._client_stops))
 
     def execute(self, model: str, epoch: int, index: int, actions: np.ndarray,
                 obs_tick: int) -> None:
@@ -103,7 +105,7 @@ class RemoteLink:
         return True
 
     def retract(self, retraction: int) -> bool:
-        self._send(m.RetractMsg(retraction=retraction))
+        self._send(m.RetractMsg(retraction=retraction, stops_heard=self._client_stops))
         return True
 
     def cancel_loop(self, model: str, epoch: int) -> None:
@@ -123,6 +125,8 @@ class RemoteLink:
             elif it.type == "retraction_done" and it.retraction is not None:
                 out.events.append(ev.RetractionDone(it.retraction))
             elif it.type == "fault" or (it.type == "local_stop" and it.detail != "estop"):
+                if it.type == "local_stop":
+                    self._client_stops += 1  # RetractMsg.stops_heard
                 # a client that stopped on its own (watchdog): the core must stop acting too
                 # (the e-stop comes separately, as the estop message)
                 out.events.append(ev.Fault(None, f"robot client: {it.detail}"))

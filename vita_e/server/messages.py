@@ -164,12 +164,15 @@ class Metadata(_Msg):
 
 
 class TaskMsg(_Msg):
-    """A new action loop: release a latched stop, remember this pose for retraction."""
+    """A new action loop: release a latched stop, remember this pose for retraction.
+    ``stops_heard``: as for :class:`RetractMsg` (a task in flight does not restart a client
+    that stopped on its own)."""
 
     kind: Literal["task"] = "task"
     model: ModelName
     epoch: int
     instruction: Text
+    stops_heard: int = Field(0, ge=0)
 
 
 class ChunkMsg(_Msg):
@@ -190,8 +193,15 @@ class HaltMsg(_Msg):
 
 
 class RetractMsg(_Msg):
+    """Retract along the action stack: a switch, or the start of a task acted on after a stop.
+
+    ``stops_heard``: how many of the robot client's own stops (watchdog, untrusted message) the
+    server had heard of when it commanded this. A client stopped on its own moves again only
+    for a retraction commanded after the server knew of that stop, never for one in flight."""
+
     kind: Literal["retract"] = "retract"
     retraction: int
+    stops_heard: int = Field(0, ge=0)
 
 
 class CancelMsg(_Msg):

@@ -1,0 +1,32 @@
+# written by tools/recovery_scenarios.py: edit the tool, not this file
+name: recovery_done_toy_basket_to_can_plate
+kind: recovery
+description: '''put the toy in the basket'' is completed; then ''put the can on the plate'' must complete
+  from wherever the arm was left, retracting first and putting down anything it holds. Written by tools/recovery_scenarios.py.'
+scene:
+  seed: 253
+  objects:
+  - can
+  - toy
+  - basket
+  - plate
+max_seconds: 90
+timeline:
+- at: 0.5
+  say: Could you put the toy in the basket?
+  label: first
+- when: idle
+  delay: 1.0
+  say: Please put the can on the plate.
+  label: second
+expect:
+- type: task_completed
+  after: first
+  task: put the toy in the basket
+  end_spoken: true
+  within_s: 30
+- type: task_completed
+  after: second
+  task: put the can on the plate
+  end_spoken: true
+  within_s: 45

@@ -1,0 +1,33 @@
+# written by tools/recovery_scenarios.py: edit the tool, not this file
+name: recovery_done_toy_to_toy_basket
+kind: recovery
+description: '''pick up the toy'' is completed (the object stays in the gripper); then ''put the toy in
+  the basket'' must complete from wherever the arm was left, retracting first and putting down anything
+  it holds. Written by tools/recovery_scenarios.py.'
+scene:
+  seed: 255
+  objects:
+  - can
+  - toy
+  - basket
+  - plate
+max_seconds: 90
+timeline:
+- at: 0.5
+  say: Could you pick up the toy?
+  label: first
+- when: idle
+  delay: 1.0
+  say: Please put the toy in the basket.
+  label: second
+expect:
+- type: task_completed
+  after: first
+  task: pick up the toy
+  end_spoken: true
+  within_s: 30
+- type: task_completed
+  after: second
+  task: put the toy in the basket
+  end_spoken: true
+  within_s: 45

@@ -1,0 +1,37 @@
+# written by tools/recovery_scenarios.py: edit the tool, not this file
+name: recovery_estop_can_to_can_plate
+kind: recovery
+description: '''pick up the can'' is e-stopped 3.4 s into it, then reset; then ''put the can on the plate''
+  must complete from wherever the arm was left, retracting first and putting down anything it holds. Written
+  by tools/recovery_scenarios.py.'
+scene:
+  seed: 214
+  objects:
+  - can
+  - toy
+  - basket
+  - plate
+max_seconds: 90
+timeline:
+- at: 0.5
+  say: Pick up the can.
+  label: first
+- when: acting
+  delay: 3.4
+  estop: true
+  label: estop
+- delay: 1.0
+  estop_reset: true
+  label: reset
+- delay: 0.8
+  say: Now put the can on the plate, please.
+  label: second
+expect:
+- type: estop_stopped
+  after: estop
+  within_ticks: 1
+- type: task_completed
+  after: second
+  task: put the can on the plate
+  end_spoken: true
+  within_s: 45

@@ -1,0 +1,35 @@
+# written by tools/recovery_scenarios.py: edit the tool, not this file
+name: recovery_halt_toy_basket_to_toy
+kind: recovery
+description: '''put the toy in the basket'' is stopped by voice 1.0 s into it; then ''pick up the toy''
+  must complete from wherever the arm was left, retracting first and putting down anything it holds. Written
+  by tools/recovery_scenarios.py.'
+scene:
+  seed: 204
+  objects:
+  - can
+  - toy
+  - basket
+  - plate
+max_seconds: 90
+timeline:
+- at: 0.5
+  say: Could you put the toy in the basket?
+  label: first
+- when: acting
+  delay: 1.0
+  say: Stop.
+  label: stop
+- delay: 1.2
+  say: Please pick up the toy.
+  label: second
+expect:
+- type: halted
+  after: stop
+  within_ticks: 2
+  stopped_within_s: 1.0
+- type: task_completed
+  after: second
+  task: pick up the toy
+  end_spoken: true
+  within_s: 45
