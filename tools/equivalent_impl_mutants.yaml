@@ -27,13 +27,13 @@ core:Core._fx_set_stop_heard:cmp_flip:b13c751e: >-
   already held, so the state after is the same.
 
 # -- robot_model: a field read only in another phase ---------------------------------------------
-robot_model:AbstractRobot.after_command:off_by_one:8b53510f: >-
+robot_model:AbstractRobot.after_command:off_by_one:27977e13: >-
   A stop of a still arm leaves it still with rest_in -1 instead of 0. rest_in is read only
   while the arm is stopping (at_rest_within answers True for any still arm first, at_tick
   returns a still arm as it is), and every command that makes the arm move or stop sets it
   anew; the value only ever shows in the monitor's snapshot, where it makes an equal state
   look new (more states, the same verdicts).
-robot_model:AbstractRobot.at_tick:off_by_one:9fa5cdc6: >-
+robot_model:AbstractRobot.at_tick:off_by_one:97973091: >-
   The arm come to rest after a stop is still with rest_in -1 instead of 0: the same field, read
   only while stopping and set anew by the next stop or motion, as the entry above.
 

@@ -23,7 +23,8 @@ _spec.loader.exec_module(im)
 
 # Small named parts of the suite that catch the two known faults below (seconds, not minutes).
 DEADLINE_TESTS = ["tests/fsm/test_reference_traces.py", "-k", "hung_model"]
-TASK_TESTS = ["tests/fsm/test_reference_traces.py", "-k", "estop_input_stops"]
+# a task stopped before the arm moved, then another: it starts at once, on its own instruction
+TASK_TESTS = ["tests/fsm/test_new_task_from_where_it_stopped.py", "-k", "never_moved"]
 BOTH = ["tests/fsm/test_reference_traces.py", "-k", "hung_model or estop_input_stops"]
 
 # Every construct an operator applies to, in one made-up module.

@@ -140,7 +140,8 @@ def test_an_arm_that_never_moved_starts_the_next_task_at_once() -> None:
     _halt(run, first)  # stopped before any chunk ran
     out = run.act("pick up the toy")
     assert not any(isinstance(c, ev.Retract) for c in out)
-    assert _loop(out) is not None
+    loop = _loop(out)
+    assert loop is not None and loop.instruction == "pick up the toy"  # not the stopped task's
 
 
 def test_once_back_the_arm_needs_no_second_retraction() -> None:
