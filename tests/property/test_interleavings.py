@@ -483,6 +483,12 @@ class CoreInterleavings(RuleBasedStateMachine):
         mark = len(self.log)
         self.send(ev.ModelOutput(turn.model, turn.turn, f"[ACT] Okay. [INST] {new}", True))
         self.send(ev.Tick())
+        retract = [c for _, cmds in self.log[mark:] for c in cmds if isinstance(c, ev.Retract)]
+        if retract:  # the arm moved before the e-stop: it comes back first, then the task starts
+            early = [c for _, cmds in self.log[mark:] for c in cmds if isinstance(c, ev.StartActionLoop)]
+            assert not early, f"[ACT] {new!r} started before its retraction ended: {early}"
+            self.send(ev.RetractionDone(retract[-1].retraction))
+            self.send(ev.Tick())
         loops = [c.instruction for _, cmds in self.log[mark:] for c in cmds if isinstance(c, ev.StartActionLoop)]
         assert loops == [new], f"after the reset, [ACT] {new!r} started {loops}"
 
