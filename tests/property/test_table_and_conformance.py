@@ -37,14 +37,16 @@ def _slot(name: str, state: str, active: bool, base: int) -> tuple:
                      "pick up the can" if state in ("acting", "retracting") else None, 0 if acting else None)
 
 
-def _snapshot(sa: str, sb: str, active: str, robot: str, halt: bool, estop: bool, speech: str | None):
+def _snapshot(sa: str, sb: str, active: str, robot: str, halt: bool, estop: bool, speech: str | None,
+              away: bool = False):
     slots = {"I": _slot("I", sa, active == "I", 10), "II": _slot("II", sb, active == "II", 20)}
     ordered = (slots[active], slots["II" if active == "I" else "I"])
     outputs = tuple((v.turn, v.name, "") for v in ordered if v.turn is not None)
     stream = StreamId(40) if speech else None
     last = (EpochId(13), ChunkId(41)) if robot == "moving" and sa == "acting" else None
     retraction = RetractionId(42) if robot == "retracting" else None
-    return CoreState(ordered, (), (), (), outputs, stream, speech, robot, last, retraction, halt, estop, None)
+    return CoreState(ordered, (), (), (), outputs, stream, speech, robot, last, retraction, halt, estop, None,
+                     away or robot == "moving")  # a moving arm is away; a still one either
 
 
 def _events(core: Core) -> list[ev.Event]:
@@ -64,7 +66,7 @@ def _events(core: Core) -> list[ev.Event]:
 
 
 COMBOS = list(itertools.product(STATES, STATES, ("I", "II"), ("still", "moving", "retracting"),
-                                (False, True), (False, True), (None, "I", "II")))
+                                (False, True), (False, True), (None, "I", "II"), (False, True)))
 
 
 @pytest.mark.parametrize("chunk", range(8))
