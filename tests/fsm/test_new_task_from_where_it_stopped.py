@@ -120,12 +120,18 @@ def test_a_task_after_the_arm_moved_retracts_first_and_starts_when_back(leave_of
     run.run_chunk(second)  # and it runs
 
 
-def test_a_stale_retraction_report_does_not_start_the_task() -> None:
-    run = Run()
+def _moved_halted_then_asked(run: Run, task: str) -> tuple[ev.StartActionLoop, ev.Retract]:
+    """A first task moves the arm and is halted; ``task`` is asked for: (first loop, its retraction)."""
     first = _loop(run.act())
+    assert first is not None
     run.run_chunk(first)
     _halt(run, first)
-    retract = next(c for c in run.act("pick up the toy") if isinstance(c, ev.Retract))
+    return first, next(c for c in run.act(task) if isinstance(c, ev.Retract))
+
+
+def test_a_stale_retraction_report_does_not_start_the_task() -> None:
+    run = Run()
+    first, retract = _moved_halted_then_asked(run, "pick up the toy")
     run.feed(ev.RetractionDone(retract.retraction - 1))  # an older one's report
     assert _loop(run.tick()) is None
     _halt(run, first)  # a stop during the retraction aborts it: the arm is still away
@@ -146,10 +152,7 @@ def test_an_arm_that_never_moved_starts_the_next_task_at_once() -> None:
 
 def test_once_back_the_arm_needs_no_second_retraction() -> None:
     run = Run()
-    first = _loop(run.act())
-    run.run_chunk(first)
-    _halt(run, first)
-    retract = next(c for c in run.act("pick up the toy") if isinstance(c, ev.Retract))
+    _, retract = _moved_halted_then_asked(run, "pick up the toy")
     run.feed(ev.RetractionDone(retract.retraction))
     second = _loop(run.tick())
     _halt(run, second)  # stopped before the new task moved the arm
